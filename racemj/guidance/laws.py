@@ -1,0 +1,144 @@
+"""The pilot's laws as compiled scalar functions (``numba.njit(cache=True)``, no allocation).
+
+Each is one small law, named by what it returns; angles in rad, positions in W (m), speeds m/s.
+They run inside the simulator's compiled step; :mod:`racemj.guidance.pilot` composes them.
+"""
+
+from __future__ import annotations
+
+import math
+
+from numba import njit
+
+TWO_PI = 2.0 * math.pi
+
+# Results of gate_crossing().
+CROSS_NONE = 0
+"""The segment did not cross the gate plane in the flight direction."""
+CROSS_OPENING = 1
+"""It crossed the plane in the flight direction inside the opening."""
+CROSS_OUTSIDE = 2
+"""It crossed the plane in the flight direction outside the opening (a miss)."""
+
+
+@njit(cache=True)
+def wrap_angle(a: float) -> float:
+    """Wrap an angle to (−π, π], rad."""
+    w = a - TWO_PI * math.floor((a + math.pi) / TWO_PI)  # [−π, π) up to rounding
+    if w <= -math.pi:
+        w += TWO_PI
+    elif w > math.pi:
+        w -= TWO_PI
+    return w
+
+
+@njit(cache=True)
+def heading_to(x: float, y: float, xt: float, yt: float) -> float:
+    """Eq 9 (the spec's corrected form): bearing from ``(x, y)`` to the target ``(xt, yt)``.
+
+    ``ψ_ref = atan2(y_t − y, x_t − x)``, rad in (−π, π], measured from +x_W towards +y_W.
+    """
+    return math.atan2(yt - y, xt - x)
+
+
+@njit(cache=True)
+def reached_waypoint(x: float, y: float, xt: float, yt: float, radius: float) -> bool:
+    """Eq 8: the horizontal distance to the target ``√((x_t−x)² + (y_t−y)²)`` is below ``radius`` (m)."""
+    dx = xt - x
+    dy = yt - y
+    return dx * dx + dy * dy < radius * radius
+
+
+@njit(cache=True)
+def turn_heading_change(x0: float, y0: float, x1: float, y1: float, x2: float, y2: float) -> float:
+    """|Δψ| at waypoint 1 between legs 0→1 and 1→2 (top view), rad in [0, π]."""
+    return abs(wrap_angle(math.atan2(y2 - y1, x2 - x1) - math.atan2(y1 - y0, x1 - x0)))
+
+
+@njit(cache=True)
+def turn_entry_speed(delta_psi: float, lateral_accel_limit: float, top_speed: float, min_speed: float,
+                     excursion: float) -> float:
+    """Speed at which the pilot can take a turn of ``delta_psi`` (rad) at a waypoint, m/s.
+
+    The pilot starts turning at the waypoint (eq 8 switches there) on an arc of radius
+    ``R = v²/a_lat``; after turning by Δψ the drone lies ``R (1 − cos Δψ)`` wide of the new
+    leg. Allowing an excursion ``e`` (m) gives
+
+        v = √(a_lat · e / (1 − cos Δψ)),   1 − cos Δψ = 2 sin²(Δψ/2),
+
+    clipped to ``[min_speed, top_speed]``. Non-increasing in |Δψ|: a straight (Δψ → 0) is
+    flown at top speed; 90° with a_lat = 8 m/s², e = 1 m gives 2.83 m/s.
+    """
+    s = math.sin(0.5 * abs(delta_psi))
+    denom = 2.0 * s * s
+    if denom * top_speed * top_speed <= lateral_accel_limit * excursion:
+        v = top_speed
+    else:
+        v = math.sqrt(lateral_accel_limit * excursion / denom)
+    return min(top_speed, max(min_speed, v))
+
+
+@njit(cache=True)
+def speed_command(dist_to_target: float, v_entry: float, top_speed: float, brake_decel: float) -> float:
+    """Braking profile: the fastest speed from which ``v_entry`` is reached at the target, m/s.
+
+    ``v = min(v_top, √(v_entry² + 2 a_brake d))`` with ``d`` the distance to the target (m):
+    top speed far away, ``v_entry`` at the waypoint.
+    """
+    d = max(dist_to_target, 0.0)
+    return min(top_speed, math.sqrt(v_entry * v_entry + 2.0 * brake_decel * d))
+
+
+@njit(cache=True)
+def rate_limit(value: float, target: float, max_rate: float, dt: float) -> float:
+    """Move ``value`` towards ``target`` by at most ``max_rate · dt``."""
+    step = max_rate * dt
+    if target > value + step:
+        return value + step
+    if target < value - step:
+        return value - step
+    return target
+
+
+@njit(cache=True)
+def slew_angle(value: float, target: float, max_rate: float, dt: float) -> float:
+    """Turn angle ``value`` towards ``target`` the short way round by at most ``max_rate · dt``;
+    the result is wrapped to (−π, π], rad."""
+    return wrap_angle(value + rate_limit(0.0, wrap_angle(target - value), max_rate, dt))
+
+
+@njit(cache=True)
+def gate_crossing(x0: float, y0: float, z0: float, x1: float, y1: float, z1: float,
+                  cx: float, cy: float, cz: float, yaw: float, width: float, height: float) -> int:
+    """Did the step ``p0 → p1`` cross the gate's plane, and where?
+
+    The gate plane passes through the centre ``c`` with horizontal normal
+    ``n = (cos yaw, sin yaw, 0)`` (the flight direction). A crossing in the flight direction
+    goes from ``(p0 − c)·n < 0`` to ``(p1 − c)·n ≥ 0``; it is inside the opening when the
+    crossing point is within ``width/2`` sideways and ``height/2`` vertically of ``c``.
+
+    Returns:
+        CROSS_NONE, CROSS_OPENING or CROSS_OUTSIDE.
+    """
+    nx = math.cos(yaw)
+    ny = math.sin(yaw)
+    s0 = (x0 - cx) * nx + (y0 - cy) * ny
+    s1 = (x1 - cx) * nx + (y1 - cy) * ny
+    if not (s0 < 0.0 <= s1):
+        return CROSS_NONE
+    t = s0 / (s0 - s1)
+    qx = x0 + t * (x1 - x0)
+    qy = y0 + t * (y1 - y0)
+    qz = z0 + t * (z1 - z0)
+    lateral = -(qx - cx) * ny + (qy - cy) * nx
+    if abs(lateral) <= 0.5 * width and abs(qz - cz) <= 0.5 * height:
+        return CROSS_OPENING
+    return CROSS_OUTSIDE
+
+
+@njit(cache=True)
+def crossed_gate(x0: float, y0: float, z0: float, x1: float, y1: float, z1: float,
+                 cx: float, cy: float, cz: float, yaw: float, width: float, height: float) -> bool:
+    """True when the step ``p0 → p1`` passed through the gate's opening in the flight direction
+    (see :func:`gate_crossing`)."""
+    return gate_crossing(x0, y0, z0, x1, y1, z1, cx, cy, cz, yaw, width, height) == CROSS_OPENING

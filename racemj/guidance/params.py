@@ -1,0 +1,140 @@
+"""The FPV pilot's parameters: switch radius (eq 8), throttle management, rates and tilt.
+
+Defaults live in ``default_pilot.yaml`` (units in the key names); :func:`load_pilot` converts
+them once to SI. :meth:`PilotParams.as_array` packs them for the compiled pilot; the ``P_*``
+constants name the slots.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass, fields
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..conventions import DEG, GRAVITY
+from ..errors import config_error
+from ..yamlio import check_keys, load_yaml, number
+
+DEFAULT_PILOT_FILE = Path(__file__).resolve().parent / "default_pilot.yaml"
+
+# Slots of PilotParams.as_array(), in field order.
+(P_SWITCH_RADIUS, P_TOP_SPEED, P_ACCEL, P_BRAKE_DECEL, P_LATERAL_ACCEL_LIMIT, P_TURN_EXCURSION,
+ P_MIN_TURN_SPEED, P_YAW_RATE_LIMIT, P_MAX_TILT) = range(9)
+P_SIZE = 9
+
+
+@dataclass(frozen=True)
+class PilotParams:
+    """How the simulated FPV pilot flies (SI units). Defaults: :func:`default_pilot`.
+
+    Attributes:
+        switch_radius: eq 8: the next waypoint becomes the target when the horizontal
+            distance to the present one is below this, m (the paper: 0.25 m).
+        top_speed: horizontal speed the pilot accelerates to on straights, m/s.
+        accel: how fast the speed command may rise (throttle up), m/s².
+        brake_decel: deceleration the pilot plans with when braking for a turn, m/s².
+        lateral_accel_limit: lateral acceleration the pilot accepts in a turn, m/s².
+        turn_excursion: how far the pilot lets the drone swing wide of the next leg after a
+            waypoint, m; with ``lateral_accel_limit`` it sets the turn-entry speed.
+        min_turn_speed: slowest turn-entry speed, m/s.
+        yaw_rate_limit: slew limit of the yaw (nose) reference, rad/s.
+        max_tilt: largest tilt the pilot's rates allow, rad (the controller enforces it).
+    """
+
+    switch_radius: float
+    top_speed: float
+    accel: float
+    brake_decel: float
+    lateral_accel_limit: float
+    turn_excursion: float
+    min_turn_speed: float
+    yaw_rate_limit: float
+    max_tilt: float
+
+    def __post_init__(self) -> None:
+        validate_pilot({f.name: getattr(self, f.name) for f in fields(self)}, None)
+
+    def as_array(self) -> np.ndarray:
+        """The parameters as a float64 vector, shape (P_SIZE,), indexed by the ``P_*`` constants."""
+        return np.array([getattr(self, f.name) for f in fields(self)], dtype=np.float64)
+
+
+# YAML key -> (field, factor to SI). Keys carry their units.
+_YAML_KEYS = {
+    "switch_radius_m": ("switch_radius", 1.0),
+    "top_speed_m_s": ("top_speed", 1.0),
+    "accel_m_s2": ("accel", 1.0),
+    "brake_decel_m_s2": ("brake_decel", 1.0),
+    "lateral_accel_limit_m_s2": ("lateral_accel_limit", 1.0),
+    "turn_excursion_m": ("turn_excursion", 1.0),
+    "min_turn_speed_m_s": ("min_turn_speed", 1.0),
+    "yaw_rate_limit_deg_s": ("yaw_rate_limit", DEG),
+    "max_tilt_deg": ("max_tilt", DEG),
+}
+_KEY_OF_FIELD = {f: k for k, (f, _) in _YAML_KEYS.items()}
+
+
+def validate_pilot(values: dict[str, float], source: Any) -> None:
+    """Check SI field values (``{field: value}``): signs, ranges, accelerations within the tilt limit.
+
+    A level-flying quadrotor tilted by θ can accelerate horizontally at most ``g·tan θ``
+    (before drag), so no acceleration limit may exceed that. Errors name the YAML key and
+    give the value in the key's units.
+    """
+    def err(field: str, allowed: str):
+        key = _KEY_OF_FIELD[field]
+        return config_error(source, key, values[field] / _YAML_KEYS[key][1], allowed)
+
+    for field, v in values.items():
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
+            raise err(field, "a finite number > 0")
+    if values["max_tilt"] >= 89.0 * DEG:
+        raise err("max_tilt", "a tilt below 89 deg")
+    if values["min_turn_speed"] > values["top_speed"]:
+        raise err("min_turn_speed", f"at most top_speed_m_s = {values['top_speed']}")
+    a_max = GRAVITY * math.tan(values["max_tilt"])
+    for name in ("accel", "brake_decel", "lateral_accel_limit"):
+        if values[name] > a_max:
+            raise err(name, f"at most g*tan(max_tilt) = {a_max:.2f} m/s2 (the tilt limit allows no more)")
+
+
+def pilot_from_dict(data: dict, source: str | Path | None = None,
+                    base: PilotParams | None = None) -> PilotParams:
+    """Build :class:`PilotParams` from a mapping with unit-named keys.
+
+    Keys missing from ``data`` keep the values of ``base`` (default: :func:`default_pilot`).
+    """
+    if not isinstance(data, dict):
+        raise config_error(source, "(top level)", data, "a mapping of pilot keys")
+    check_keys(data, _YAML_KEYS, source)
+    values: dict[str, float] = {}
+    for key, (field, factor) in _YAML_KEYS.items():
+        if key in data:
+            values[field] = number(data[key], source, key, positive=True) * factor
+    if len(values) < len(_YAML_KEYS):
+        base = base if base is not None else default_pilot()
+        values = {f.name: values.get(f.name, getattr(base, f.name)) for f in fields(PilotParams)}
+    validate_pilot(values, source)
+    return PilotParams(**values)
+
+
+def load_pilot(path: str | Path | None = None) -> PilotParams:
+    """Load pilot parameters from ``path`` (default: the shipped ``default_pilot.yaml``)."""
+    if path is None:
+        return default_pilot()
+    path = Path(path)
+    return pilot_from_dict(load_yaml(path), path)
+
+
+@functools.cache
+def default_pilot() -> PilotParams:
+    """The shipped defaults (``default_pilot.yaml``, which must set every key)."""
+    data = load_yaml(DEFAULT_PILOT_FILE)
+    missing = [k for k in _YAML_KEYS if k not in data]
+    if missing:
+        raise config_error(DEFAULT_PILOT_FILE, missing[0], None, "required in the default pilot file")
+    return pilot_from_dict(data, DEFAULT_PILOT_FILE)

@@ -1,0 +1,230 @@
+"""The FPV pilot (spec §5): nose at the target, straight at it, throttle managed for the turns.
+
+One call of :func:`pilot_update` per control tick:
+
+1. **Switch** (eq 8, and gates): the next waypoint becomes the target when the horizontal
+   distance to the present one is below ``switch_radius``, or when the last step crossed the
+   target's gate plane inside its opening. A crossing outside the opening is reported as a
+   miss and the pilot keeps the target (it turns back for it).
+2. **Nose** (eq 9): ``ψ_ref`` slews towards ``atan2(y_t − y, x_t − x)`` at ``yaw_rate_limit``.
+3. **Throttle**: the speed command follows the braking profile
+   ``min(v_top, √(v_turn[target]² + 2 a_brake (d − r_switch)))`` — the turn-entry speed is
+   reached where eq 8 switches — and rises at most at ``accel``.
+4. **Velocity**: the horizontal velocity command points straight at the target.
+5. **Altitude**: ``z_ref`` moves linearly from the previous waypoint's altitude to the
+   target's along the leg (the waypoint altitude on flat tracks).
+
+``out`` holds the command and is the pilot's memory (ψ_ref and speed from the last tick):
+initialise it with :func:`pilot_reset`. :class:`PilotReference` is the same pilot in plain
+Python, for tests and for reading.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from ..tracks.track import GATE_CX, GATE_CY, GATE_CZ, GATE_HAS, GATE_HEIGHT, GATE_WIDTH, GATE_YAW, Track
+from .laws import (
+    CROSS_NONE,
+    CROSS_OPENING,
+    gate_crossing,
+    heading_to,
+    reached_waypoint,
+    slew_angle,
+    speed_command,
+    turn_entry_speed,
+)
+from .params import (
+    P_ACCEL,
+    P_BRAKE_DECEL,
+    P_SWITCH_RADIUS,
+    P_TOP_SPEED,
+    P_YAW_RATE_LIMIT,
+    PilotParams,
+)
+
+# Slots of the pilot's output/memory vector.
+OUT_PSI_REF = 0   # yaw (nose) reference, rad
+OUT_VX = 1        # horizontal velocity command in W, m/s
+OUT_VY = 2
+OUT_Z_REF = 3     # altitude reference, m
+OUT_SPEED = 4     # speed command, m/s
+OUT_DIST = 5      # horizontal distance to the target after switching, m
+OUT_EVENT = 6     # what happened this tick, an EVENT_* code
+OUT_SIZE = 7
+
+EVENT_NONE = 0
+EVENT_REACHED = 1   # eq 8: within the switch radius; the next waypoint is the target
+EVENT_GATE = 2      # flew through the target's gate opening; the next waypoint is the target
+EVENT_MISS = 3      # crossed the target gate's plane outside the opening; target kept
+
+
+def turn_speeds(track: Track, params: PilotParams) -> np.ndarray:
+    """Turn-entry speed at each waypoint of ``track`` (closed circuit), m/s, shape (N,)."""
+    return np.array([
+        turn_entry_speed(abs(float(dpsi)), params.lateral_accel_limit, params.top_speed,
+                         params.min_turn_speed, params.turn_excursion)
+        for dpsi in track.heading_changes
+    ])
+
+
+@njit(cache=True)
+def pilot_reset(out: np.ndarray, psi0: float, speed0: float, z0: float) -> None:
+    """Initialise the pilot's memory: nose ``psi0`` (rad), speed command ``speed0`` (m/s), ``z_ref = z0`` (m)."""
+    for k in range(out.shape[0]):
+        out[k] = 0.0
+    out[OUT_PSI_REF] = psi0
+    out[OUT_SPEED] = speed0
+    out[OUT_Z_REF] = z0
+
+
+@njit(cache=True)
+def pilot_update(px: float, py: float, pz: float, prev_px: float, prev_py: float, prev_pz: float,
+                 target: int, waypoints: np.ndarray, gates: np.ndarray, v_turn: np.ndarray,
+                 params: np.ndarray, dt: float, out: np.ndarray) -> int:
+    """One pilot tick; returns the (possibly advanced) target index and fills ``out``.
+
+    Args:
+        px, py, pz: drone position in W now, m.
+        prev_px, prev_py, prev_pz: position at the previous tick, m (for the gate crossing).
+        target: 0-based index of the present target waypoint.
+        waypoints: ``Track.waypoints_W``, m, shape (N, 3).
+        gates: ``Track.gate_array()``, shape (N, GATE_COLS).
+        v_turn: :func:`turn_speeds`, m/s, shape (N,).
+        params: ``PilotParams.as_array()``.
+        dt: time since the previous tick, s.
+        out: output and memory, shape (OUT_SIZE,), set up by :func:`pilot_reset`.
+    """
+    n = waypoints.shape[0]
+    event = EVENT_NONE
+    tx = waypoints[target, 0]
+    ty = waypoints[target, 1]
+    if reached_waypoint(px, py, tx, ty, params[P_SWITCH_RADIUS]):
+        event = EVENT_REACHED
+    elif gates[target, GATE_HAS] > 0.5:
+        crossing = gate_crossing(prev_px, prev_py, prev_pz, px, py, pz,
+                                 gates[target, GATE_CX], gates[target, GATE_CY], gates[target, GATE_CZ],
+                                 gates[target, GATE_YAW], gates[target, GATE_WIDTH], gates[target, GATE_HEIGHT])
+        if crossing == CROSS_OPENING:
+            event = EVENT_GATE
+        elif crossing != CROSS_NONE:
+            event = EVENT_MISS
+    if event == EVENT_REACHED or event == EVENT_GATE:
+        target = (target + 1) % n
+        tx = waypoints[target, 0]
+        ty = waypoints[target, 1]
+
+    dx = tx - px
+    dy = ty - py
+    dist = math.sqrt(dx * dx + dy * dy)
+    if dist > 0.0:  # exactly on the target: keep the nose where it is
+        out[OUT_PSI_REF] = slew_angle(out[OUT_PSI_REF], heading_to(px, py, tx, ty),
+                                      params[P_YAW_RATE_LIMIT], dt)
+
+    # the turn starts where eq 8 switches, switch_radius before the waypoint: brake for that point
+    v_profile = speed_command(dist - params[P_SWITCH_RADIUS], v_turn[target], params[P_TOP_SPEED],
+                              params[P_BRAKE_DECEL])
+    speed = min(v_profile, out[OUT_SPEED] + params[P_ACCEL] * dt)
+    out[OUT_SPEED] = speed
+    if dist > 0.0:
+        out[OUT_VX] = speed * dx / dist
+        out[OUT_VY] = speed * dy / dist
+    else:
+        out[OUT_VX] = 0.0
+        out[OUT_VY] = 0.0
+
+    prev = (target - 1 + n) % n
+    lx = tx - waypoints[prev, 0]
+    ly = ty - waypoints[prev, 1]
+    leg = math.sqrt(lx * lx + ly * ly)
+    frac = min(1.0, max(0.0, 1.0 - dist / leg))
+    out[OUT_Z_REF] = waypoints[prev, 2] + frac * (waypoints[target, 2] - waypoints[prev, 2])
+    out[OUT_DIST] = dist
+    out[OUT_EVENT] = event
+    return target
+
+
+@dataclass(frozen=True)
+class PilotCommand:
+    """One tick of the pilot.
+
+    Attributes:
+        target: 0-based index of the target waypoint after this tick.
+        psi_ref: yaw (nose) reference, rad.
+        v_cmd_W: horizontal velocity command in W, m/s, shape (2,).
+        z_ref: altitude reference, m.
+        speed: speed command, m/s.
+        dist: horizontal distance to the target, m.
+        event: an EVENT_* code.
+    """
+
+    target: int
+    psi_ref: float
+    v_cmd_W: np.ndarray
+    z_ref: float
+    speed: float
+    dist: float
+    event: int
+
+
+class PilotReference:
+    """The pilot of :func:`pilot_update` in plain Python and numpy, step by step.
+
+    It is written independently of the compiled pieces (same laws, numpy expressions) so
+    tests can compare the two.
+    """
+
+    def __init__(self, track: Track, params: PilotParams, *, psi0: float | None = None, speed0: float = 0.0):
+        self.track = track
+        self.params = params
+        self.v_turn = turn_speeds(track, params)
+        self.target = 0
+        self.psi_ref = track.start_yaw if psi0 is None else psi0
+        self.speed = speed0
+
+    def update(self, p_W: np.ndarray, p_prev_W: np.ndarray, dt: float) -> PilotCommand:
+        """Advance one tick from position ``p_W`` (previous ``p_prev_W``), m, after ``dt`` s."""
+        p, wps = self.params, self.track.waypoints_W
+        n = len(wps)
+        p_W = np.asarray(p_W, dtype=float)
+        p_prev_W = np.asarray(p_prev_W, dtype=float)
+        event = EVENT_NONE
+        if np.hypot(*(wps[self.target, :2] - p_W[:2])) < p.switch_radius:
+            event = EVENT_REACHED
+        else:
+            gate = self.track.gate_at(self.target)
+            if gate is not None:
+                event = self._gate_event(gate, p_prev_W, p_W)
+        if event in (EVENT_REACHED, EVENT_GATE):
+            self.target = (self.target + 1) % n
+
+        to_target = wps[self.target, :2] - p_W[:2]
+        dist = float(np.hypot(*to_target))
+        if dist > 0.0:
+            err = np.angle(np.exp(1j * (math.atan2(to_target[1], to_target[0]) - self.psi_ref)))
+            step = float(np.clip(err, -p.yaw_rate_limit * dt, p.yaw_rate_limit * dt))
+            self.psi_ref = float(np.angle(np.exp(1j * (self.psi_ref + step))))
+        braking_distance = max(dist - p.switch_radius, 0.0)
+        profile = min(p.top_speed, math.sqrt(self.v_turn[self.target] ** 2 + 2.0 * p.brake_decel * braking_distance))
+        self.speed = min(profile, self.speed + p.accel * dt)
+        v_cmd = self.speed * to_target / dist if dist > 0.0 else np.zeros(2)
+        prev = wps[self.target - 1]
+        leg = float(np.hypot(*(wps[self.target, :2] - prev[:2])))
+        frac = float(np.clip(1.0 - dist / leg, 0.0, 1.0))
+        z_ref = float(prev[2] + frac * (wps[self.target, 2] - prev[2]))
+        return PilotCommand(self.target, self.psi_ref, v_cmd, z_ref, self.speed, dist, event)
+
+    @staticmethod
+    def _gate_event(gate, p0: np.ndarray, p1: np.ndarray) -> int:
+        n = gate.normal_W
+        s0 = float(np.dot(p0 - gate.center_W, n))
+        s1 = float(np.dot(p1 - gate.center_W, n))
+        if not (s0 < 0.0 <= s1):
+            return EVENT_NONE
+        q = p0 + (s0 / (s0 - s1)) * (p1 - p0) - gate.center_W
+        inside = abs(float(np.dot(q, gate.left_W))) <= 0.5 * gate.width and abs(q[2]) <= 0.5 * gate.height
+        return EVENT_GATE if inside else EVENT_MISS

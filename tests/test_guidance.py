@@ -1,0 +1,357 @@
+"""Guidance: the pilot's compiled laws, its parameters, and the composite pilot in closed loop
+with a point-mass stand-in for the drone (no MuJoCo)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from racemj.errors import RacemjError
+from racemj.guidance import (
+    CROSS_NONE,
+    CROSS_OPENING,
+    CROSS_OUTSIDE,
+    EVENT_GATE,
+    EVENT_MISS,
+    EVENT_NONE,
+    EVENT_REACHED,
+    OUT_DIST,
+    OUT_EVENT,
+    OUT_PSI_REF,
+    OUT_SIZE,
+    OUT_SPEED,
+    OUT_VX,
+    OUT_VY,
+    OUT_Z_REF,
+    P_MAX_TILT,
+    P_SIZE,
+    P_SWITCH_RADIUS,
+    P_TOP_SPEED,
+    P_YAW_RATE_LIMIT,
+    PilotParams,
+    PilotReference,
+    crossed_gate,
+    default_pilot,
+    gate_crossing,
+    heading_to,
+    load_pilot,
+    pilot_from_dict,
+    pilot_reset,
+    pilot_update,
+    rate_limit,
+    reached_waypoint,
+    slew_angle,
+    speed_command,
+    turn_entry_speed,
+    turn_heading_change,
+    turn_speeds,
+    wrap_angle,
+)
+from racemj.tracks import load_track, track_from_dict, track_names
+
+PI = math.pi
+
+
+# --- heading (eq 9), wrap, eq 8 ----------------------------------------------------------------
+
+@pytest.mark.parametrize("dx, dy, expected", [
+    (1, 0, 0.0), (1, 1, PI / 4), (0, 1, PI / 2), (-1, 1, 3 * PI / 4), (-1, 0, PI),
+    (-1, -1, -3 * PI / 4), (0, -1, -PI / 2), (1, -1, -PI / 4), (3, 4, math.atan(4 / 3)),
+])
+def test_heading_points_at_the_target_in_every_quadrant(dx, dy, expected):
+    # from an arbitrary position, eq 9's corrected form atan2(y_t − y, x_t − x)
+    assert heading_to(10.0, -5.0, 10.0 + dx, -5.0 + dy) == pytest.approx(expected, abs=1e-15)
+
+
+@pytest.mark.parametrize("a, expected", [
+    (0.0, 0.0), (PI, PI), (-PI, PI), (3 * PI, PI), (2 * PI + 0.1, 0.1), (-2 * PI - 0.1, -0.1),
+    (PI + 0.1, -PI + 0.1), (-PI - 0.1, PI - 0.1), (100.0, 100.0 - 32 * PI),
+])
+def test_wrap_angle_known_values(a, expected):
+    assert wrap_angle(a) == pytest.approx(expected, abs=1e-12)
+
+
+def test_wrap_angle_lands_in_half_open_interval_and_keeps_the_angle():
+    rng = np.random.default_rng(0)
+    for a in rng.uniform(-50.0, 50.0, 500):
+        w = wrap_angle(a)
+        assert -PI < w <= PI
+        k = (a - w) / (2 * PI)  # differs by a whole number of turns
+        assert k == pytest.approx(round(k), abs=1e-9)
+
+
+def test_reached_waypoint_is_a_horizontal_radius():
+    assert reached_waypoint(0.0, 0.0, 0.2, 0.1, 0.25)  # 0.224 m
+    assert not reached_waypoint(0.0, 0.0, 0.2, 0.2, 0.25)  # 0.283 m
+    assert not reached_waypoint(0.0, 0.0, 0.25, 0.0, 0.25)  # strictly below
+
+
+def test_turn_heading_change():
+    assert turn_heading_change(0, 0, 1, 0, 2, 0) == pytest.approx(0.0)
+    assert turn_heading_change(0, 0, 1, 0, 1, 1) == pytest.approx(PI / 2)   # left
+    assert turn_heading_change(0, 0, 1, 0, 1, -1) == pytest.approx(PI / 2)  # right: same magnitude
+    assert turn_heading_change(0, 0, 1, 0, 0, 0) == pytest.approx(PI)      # hairpin
+    # across the ±π seam: heading 170° then −170° is a 20° turn
+    c, s = math.cos(math.radians(170)), math.sin(math.radians(170))
+    assert turn_heading_change(0, 0, c, s, 2 * c, 0.0) == pytest.approx(
+        abs(wrap_angle(math.atan2(-s, c) - math.atan2(s, c))), abs=1e-12)
+
+
+# --- throttle management --------------------------------------------------------------------
+
+def test_turn_entry_speed_closed_form_and_limits():
+    a, top, vmin, e = 8.0, 15.0, 2.0, 1.0
+    # v = √(a e / (1 − cos Δψ)): 90° → √8
+    assert turn_entry_speed(PI / 2, a, top, vmin, e) == pytest.approx(math.sqrt(8.0), rel=1e-12)
+    assert turn_entry_speed(0.0, a, top, vmin, e) == top  # a straight: top speed
+    assert turn_entry_speed(math.radians(5), a, top, vmin, e) == top  # √(8/0.0038) = 46 m/s, clipped
+    assert turn_entry_speed(PI, a, top, vmin, e) == pytest.approx(2.0)  # √(8/2) = 2 = min
+    assert turn_entry_speed(PI, a, top, 2.5, e) == 2.5  # floor
+
+
+def test_sharper_turns_are_entered_slower():
+    a, top, vmin, e = 8.0, 15.0, 0.5, 1.0
+    assert turn_entry_speed(PI / 2, a, top, vmin, e) < turn_entry_speed(math.radians(10), a, top, vmin, e)
+    # 10° is nearly straight: √(8 / (1 − cos 10°)) = 22.9 m/s → top speed
+    assert turn_entry_speed(math.radians(10), a, top, vmin, e) == pytest.approx(top)
+    speeds = [turn_entry_speed(d, a, top, vmin, e) for d in np.linspace(0.0, PI, 181)]
+    assert np.all(np.diff(speeds) <= 0.0)  # monotone non-increasing in the turn angle
+
+
+def test_speed_command_braking_profile():
+    v_e, top, b = 3.0, 15.0, 8.0
+    assert speed_command(0.0, v_e, top, b) == pytest.approx(v_e)  # at the waypoint: entry speed
+    assert speed_command(1000.0, v_e, top, b) == top  # far away: top speed
+    assert speed_command(2.0, v_e, top, b) == pytest.approx(math.sqrt(9.0 + 32.0))  # √(v² + 2 a d)
+    assert speed_command(-1.0, v_e, top, b) == pytest.approx(v_e)  # no negative distances
+    d = np.linspace(0.0, 30.0, 301)
+    v = np.array([speed_command(x, v_e, top, b) for x in d])
+    assert np.all(np.diff(v) >= 0.0)
+    # braking from the profile at b reaches v_e exactly at the waypoint: v² − v_e² = 2 b d below top
+    below = v < top
+    np.testing.assert_allclose(v[below] ** 2 - v_e ** 2, 2 * b * d[below], rtol=1e-12)
+
+
+def test_rate_limit_and_angle_slew():
+    assert rate_limit(0.0, 10.0, 2.0, 0.1) == pytest.approx(0.2)
+    assert rate_limit(0.0, -10.0, 2.0, 0.1) == pytest.approx(-0.2)
+    assert rate_limit(0.0, 0.05, 2.0, 0.1) == 0.05
+    # from 170° to −170° the short way is +20°, through ±180°
+    a = slew_angle(math.radians(170), math.radians(-170), math.radians(100), 0.1)
+    assert a == pytest.approx(wrap_angle(math.radians(180)), abs=1e-12)
+    assert slew_angle(math.radians(170), math.radians(-170), 10.0, 0.1) == pytest.approx(math.radians(-170))
+
+
+# --- gate crossing ------------------------------------------------------------------------------
+
+GATE = (0.0, 0.0, 2.0, 0.0, 2.0, 1.8)  # centre (0, 0, 2), facing +x, 2 m wide, 1.8 m tall
+
+
+@pytest.mark.parametrize("p0, p1, expected", [
+    ((-0.5, 0.3, 2.2), (0.5, 0.4, 2.1), CROSS_OPENING),  # through the opening
+    ((-0.5, 0.0, 2.0), (0.0, 0.0, 2.0), CROSS_OPENING),  # ends on the plane: counts
+    ((-0.5, 1.2, 2.0), (0.5, 1.2, 2.0), CROSS_OUTSIDE),  # beside it: beyond width/2 = 1 m
+    ((-0.5, 0.0, 3.0), (0.5, 0.0, 3.0), CROSS_OUTSIDE),  # above it: beyond height/2 = 0.9 m
+    ((-0.5, 0.0, 1.0), (0.5, 0.0, 1.0), CROSS_OUTSIDE),  # below it
+    ((0.5, 0.0, 2.0), (-0.5, 0.0, 2.0), CROSS_NONE),     # wrong direction
+    ((-1.0, 0.0, 2.0), (-0.1, 0.0, 2.0), CROSS_NONE),    # not reaching the plane
+    ((0.1, 0.0, 2.0), (0.5, 0.0, 2.0), CROSS_NONE),      # already past it
+])
+def test_gate_crossing_cases(p0, p1, expected):
+    assert gate_crossing(*p0, *p1, *GATE) == expected
+    assert crossed_gate(*p0, *p1, *GATE) == (expected == CROSS_OPENING)
+
+
+def test_gate_crossing_uses_the_crossing_point_of_an_oblique_gate():
+    # gate at (10, 5, 2) facing 45°; the step crosses the plane 0.9 m to its left (inside), then 1.1 m (outside)
+    yaw = PI / 4
+    n, left = np.array([math.cos(yaw), math.sin(yaw), 0]), np.array([-math.sin(yaw), math.cos(yaw), 0])
+    c = np.array([10.0, 5.0, 2.0])
+    for offset, expected in ((0.9, True), (1.1, False)):
+        p0, p1 = c + offset * left - 0.3 * n, c + offset * left + 0.2 * n
+        assert crossed_gate(*p0, *p1, *c, yaw, 2.0, 1.8) is expected
+
+
+# --- parameters -------------------------------------------------------------------------------
+
+def test_default_pilot_and_packing():
+    p = default_pilot()
+    assert p == load_pilot()
+    assert p.switch_radius == 0.25  # eq 8
+    assert p.max_tilt == pytest.approx(math.radians(55.0)) and p.yaw_rate_limit == pytest.approx(2 * PI)
+    a = p.as_array()
+    assert a.shape == (P_SIZE,) and a.dtype == np.float64
+    assert a[P_SWITCH_RADIUS] == p.switch_radius and a[P_TOP_SPEED] == p.top_speed
+    assert a[P_YAW_RATE_LIMIT] == p.yaw_rate_limit and a[P_MAX_TILT] == p.max_tilt
+
+
+def test_pilot_from_dict_converts_units_and_keeps_defaults():
+    p = pilot_from_dict({"yaw_rate_limit_deg_s": 180, "top_speed_m_s": 12})
+    assert p.yaw_rate_limit == pytest.approx(PI) and p.top_speed == 12.0
+    assert p.accel == default_pilot().accel
+
+
+@pytest.mark.parametrize("data, key, text", [
+    ({"top_speed": 10}, "top_speed", "unknown key"),
+    ({"top_speed_m_s": -1}, "top_speed_m_s", "> 0"),
+    ({"min_turn_speed_m_s": 20, "top_speed_m_s": 10}, "min_turn_speed_m_s", "at most top_speed"),
+    ({"max_tilt_deg": 35, "brake_decel_m_s2": 6, "lateral_accel_limit_m_s2": 8}, "lateral_accel_limit_m_s2",
+     "g*tan"),  # g·tan 35° = 6.87 m/s²
+    ({"max_tilt_deg": 90}, "max_tilt_deg", "below 89"),
+])
+def test_pilot_validation_names_file_and_key(tmp_path, data, key, text):
+    import yaml
+
+    path = tmp_path / "pilot.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(RacemjError) as info:
+        load_pilot(path)
+    msg = str(info.value)
+    assert str(path) in msg and key in msg and text in msg
+
+
+def test_pilot_params_validate_in_code_too():
+    with pytest.raises(RacemjError, match="accel_m_s2"):
+        PilotParams(**{**default_pilot().__dict__, "accel": 100.0})
+
+
+def test_turn_speeds_per_waypoint():
+    p = default_pilot()
+    v = turn_speeds(load_track("square"), p)
+    # four 90° corners: √(a_lat e / (1 − cos 90°)) = √(8 · 1) = 2.83 m/s
+    np.testing.assert_allclose(v, math.sqrt(p.lateral_accel_limit * p.turn_excursion), rtol=1e-12)
+    straightish = track_from_dict({"waypoints": [[0, 0, 2], [30, 1, 2], [60, 0, 2], [30, 20, 2]]})
+    v = turn_speeds(straightish, p)
+    assert v[1] == p.top_speed and v[0] < v[1]  # a 3.8° kink at waypoint 2 is taken flat out
+
+
+# --- the composite pilot in closed loop ------------------------------------------------------
+
+def _fly(track, params, *, laps=1, dt=0.01, tau=0.15, a_max=12.0, t_max=120.0, reference=False):
+    """Fly ``track`` with a point mass whose velocity follows the command with time constant
+    ``tau`` (horizontal acceleration ≤ a_max) and whose altitude follows z_ref. Returns the
+    switch log [(waypoint, t, event)], misses, positions, nose and speed commands."""
+    wps, gates, v_turn, pa = track.waypoints_W, track.gate_array(), turn_speeds(track, params), params.as_array()
+    out = np.zeros(OUT_SIZE)
+    pilot_reset(out, track.start_yaw, 0.0, track.start_position_W[2])
+    ref = PilotReference(track, params) if reference else None
+    p, prev, v = track.start_position_W.copy(), track.start_position_W.copy(), np.zeros(3)
+    target, t, log, misses, traj, nose, speeds = 0, 0.0, [], [], [], [], []
+    while t < t_max:
+        old = target
+        target = pilot_update(p[0], p[1], p[2], prev[0], prev[1], prev[2], target, wps, gates, v_turn, pa, dt, out)
+        if ref is not None:
+            cmd = ref.update(p, prev, dt)
+            assert cmd.target == target and cmd.event == out[OUT_EVENT]
+            np.testing.assert_allclose([cmd.psi_ref, *cmd.v_cmd_W, cmd.z_ref, cmd.speed, cmd.dist],
+                                       out[[OUT_PSI_REF, OUT_VX, OUT_VY, OUT_Z_REF, OUT_SPEED, OUT_DIST]],
+                                       rtol=1e-12, atol=1e-12)
+        if out[OUT_EVENT] == EVENT_MISS:
+            misses.append((old, t))
+        if target != old:
+            log.append((old, t, int(out[OUT_EVENT])))
+            if sum(1 for w, *_ in log if w == 0) == laps + 1:
+                break
+        v_cmd = np.array([out[OUT_VX], out[OUT_VY], 2.0 * (out[OUT_Z_REF] - p[2])])
+        acc = (v_cmd - v) / tau
+        norm = np.linalg.norm(acc[:2])
+        if norm > a_max:
+            acc[:2] *= a_max / norm
+        prev = p.copy()
+        v = v + acc * dt
+        p = p + v * dt
+        t += dt
+        traj.append(p.copy())
+        nose.append(out[OUT_PSI_REF])
+        speeds.append(out[OUT_SPEED])
+    return log, misses, np.array(traj), np.array(nose), np.array(speeds)
+
+
+@pytest.mark.parametrize("name", ["square", "e"])
+def test_compiled_pilot_equals_the_python_reference(name):
+    # every tick of a lap: same target, event, ψ_ref, velocity, z_ref, speed, distance
+    log, *_ = _fly(load_track(name), default_pilot(), reference=True)
+    assert len(log) == load_track(name).n_waypoints + 1
+
+
+@pytest.mark.parametrize("name", track_names())
+def test_pilot_flies_every_shipped_track_in_order(name):
+    track, p = load_track(name), default_pilot()
+    log, misses, traj, nose, speeds = _fly(track, p, laps=2)
+    n = track.n_waypoints
+    # two laps: waypoints 1..N, 1..N, then 1 again, each taken in order, none missed
+    assert [w for w, *_ in log] == [*range(n), *range(n), 0]
+    assert misses == []
+    lap = log[n][1] - log[0][1]
+    # a lap cannot beat the length at top speed, nor be slower than at the slowest turn speed
+    assert track.length / p.top_speed < lap < track.length / p.min_turn_speed
+    assert speeds.max() <= p.top_speed + 1e-12
+    # the nose slews no faster than the yaw-rate limit
+    assert np.max(np.abs([wrap_angle(a) for a in np.diff(nose)])) <= p.yaw_rate_limit * 0.01 + 1e-12
+    # flat tracks: the altitude reference is the waypoint altitude
+    assert np.max(np.abs(traj[:, 2] - track.waypoints_W[0, 2])) < 1e-9
+
+
+def test_pilot_brakes_to_the_turn_entry_speed():
+    track, p = load_track("square"), default_pilot()
+    log, _, traj, _, speeds = _fly(track, p)
+    v_turn = math.sqrt(p.lateral_accel_limit * p.turn_excursion)
+    # the tick before each switch flies at the entry speed: the profile reaches it at the switch
+    # radius, and one 10 ms step before that at ≤ 3 m/s adds at most √(8 + 2·8·0.03) − √8 = 0.08 m/s
+    ticks = [int(round(t / 0.01)) for _, t, _ in log[1:]]
+    for k in ticks:
+        assert speeds[k - 1] == pytest.approx(v_turn, abs=0.1)
+    # on the 50 m straight the pilot reaches top speed: accel 6, brake 8 need 18.6 + 13.6 m < 50 m
+    assert speeds.max() == pytest.approx(p.top_speed)
+
+
+def test_gate_crossing_switches_and_a_miss_keeps_the_target():
+    track = load_track("square")
+    wps, gates, vt, pa = track.waypoints_W, track.gate_array(), turn_speeds(track, default_pilot()), default_pilot().as_array()
+    g = track.gates[0]  # waypoint 1 at the origin, facing 45°
+    out = np.zeros(OUT_SIZE)
+    # through the opening 0.6 m to the left of the centre, outside the 0.25 m radius
+    p0 = g.center_W + 0.6 * g.left_W - 0.1 * g.normal_W
+    p1 = g.center_W + 0.6 * g.left_W + 0.1 * g.normal_W
+    pilot_reset(out, 0.0, 5.0, 2.0)
+    assert pilot_update(*p1, *p0, 0, wps, gates, vt, pa, 0.01, out) == 1 and out[OUT_EVENT] == EVENT_GATE
+    # the same step 1.5 m to the left: beside the gate, a miss; the target stays
+    p0, p1 = p0 + 0.9 * g.left_W, p1 + 0.9 * g.left_W
+    pilot_reset(out, 0.0, 5.0, 2.0)
+    assert pilot_update(*p1, *p0, 0, wps, gates, vt, pa, 0.01, out) == 0 and out[OUT_EVENT] == EVENT_MISS
+    # within eq 8's radius: reached
+    pilot_reset(out, 0.0, 5.0, 2.0)
+    assert pilot_update(0.1, 0.1, 2.0, 0.0, 0.0, 2.0, 0, wps, gates, vt, pa, 0.01, out) == 1
+    assert out[OUT_EVENT] == EVENT_REACHED
+    # and far away nothing happens
+    pilot_reset(out, 0.0, 5.0, 2.0)
+    assert pilot_update(-10.0, 0.0, 2.0, -10.1, 0.0, 2.0, 0, wps, gates, vt, pa, 0.01, out) == 0
+    assert out[OUT_EVENT] == EVENT_NONE
+
+
+def test_pilot_command_points_at_the_target_and_ramps_up():
+    track, p = load_track("square"), default_pilot()
+    wps, gates, vt, pa = track.waypoints_W, track.gate_array(), turn_speeds(track, p), p.as_array()
+    out = np.zeros(OUT_SIZE)
+    pilot_reset(out, 0.0, 0.0, 2.0)
+    # at (−20, 3) aiming at waypoint 1 (0, 0): v along (20, −3)/|·|, speed = accel·dt from rest
+    assert pilot_update(-20.0, 3.0, 2.0, -20.0, 3.0, 2.0, 0, wps, gates, vt, pa, 0.01, out) == 0
+    u = np.array([20.0, -3.0]) / math.hypot(20.0, 3.0)
+    assert out[OUT_SPEED] == pytest.approx(p.accel * 0.01)
+    np.testing.assert_allclose(out[[OUT_VX, OUT_VY]], out[OUT_SPEED] * u, rtol=1e-12)
+    assert out[OUT_DIST] == pytest.approx(math.hypot(20.0, 3.0))
+    # the nose started at 0 and slews towards atan2(−3, 20) = −8.5° by at most 360°/s · 0.01 s = 3.6°
+    assert out[OUT_PSI_REF] == pytest.approx(-p.yaw_rate_limit * 0.01)
+
+
+def test_altitude_reference_follows_the_leg_between_waypoint_altitudes():
+    track = track_from_dict({"waypoints": [[0, 0, 2], [20, 0, 4], [20, 20, 4]]})
+    p = default_pilot()
+    out = np.zeros(OUT_SIZE)
+    pilot_reset(out, 0.0, 0.0, 2.0)
+    # a quarter of the way along leg 1 -> 2 (target index 1): z = 2 + 0.25 · (4 − 2)
+    pilot_update(5.0, 0.0, 2.0, 5.0, 0.0, 2.0, 1, track.waypoints_W, track.gate_array(),
+                 turn_speeds(track, p), p.as_array(), 0.01, out)
+    assert out[OUT_Z_REF] == pytest.approx(2.5)
