@@ -1,0 +1,164 @@
+"""Attitude helpers for the compiled cascade: quaternions, ZYX Euler angles, tilt and attitude loops.
+
+Conventions per :mod:`racemj.conventions`: quaternions ``q_WB = [w, x, y, z]`` rotate B into W;
+``R_WB = Rz(yaw) Ry(pitch) Rx(roll)``; positive pitch tilts the nose down (thrust tilts towards
++x_B, so the drone accelerates forward), positive roll tilts the thrust towards −y_B (right), so
+accelerating left (+y) needs negative roll. Functions return Euler angles in the order
+(roll, pitch, yaw), all in rad.
+
+Attitude errors are ZYX angle errors, with the yaw error wrapped to [−π, π): each angle has its
+own PID (as in the paper's Table 9 and the per-axis linear design about hover), whose output is
+an Euler-angle rate; the kinematic map ``ω_B = W(roll, pitch) · [roll̇, pitcḣ, yaẇ]`` turns those
+into body-rate commands, so the loops stay decoupled at any tilt. The map is regular everywhere;
+the Euler angles themselves are singular only at pitch = ±90°, beyond any tilt limit in use.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from ..conventions import GRAVITY
+from .pid import pid_step_angle
+
+_MIN_VERTICAL_ACCEL = 1e-3 * GRAVITY
+"""Floor on the vertical specific force, m/s²: thrust cannot pull down, so a dive command is cut here."""
+
+
+@numba.njit(cache=True)
+def quat_to_rotmat(q: np.ndarray, out: np.ndarray) -> None:
+    """Write ``R_WB`` (3, 3) for the unit quaternion ``q = [w, x, y, z]`` (normalised here) into ``out``."""
+    n = math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
+    w = q[0] / n
+    x = q[1] / n
+    y = q[2] / n
+    z = q[3] / n
+    out[0, 0] = 1.0 - 2.0 * (y * y + z * z)
+    out[0, 1] = 2.0 * (x * y - w * z)
+    out[0, 2] = 2.0 * (x * z + w * y)
+    out[1, 0] = 2.0 * (x * y + w * z)
+    out[1, 1] = 1.0 - 2.0 * (x * x + z * z)
+    out[1, 2] = 2.0 * (y * z - w * x)
+    out[2, 0] = 2.0 * (x * z - w * y)
+    out[2, 1] = 2.0 * (y * z + w * x)
+    out[2, 2] = 1.0 - 2.0 * (x * x + y * y)
+
+
+@numba.njit(cache=True)
+def quat_to_rpy(q: np.ndarray) -> tuple[float, float, float]:
+    """ZYX Euler angles ``(roll, pitch, yaw)``, rad, of ``q = [w, x, y, z]``; pitch in [−π/2, π/2].
+
+    From ``R_WB = Rz Ry Rx``: roll = atan2(R21, R22), pitch = asin(−R20), yaw = atan2(R10, R00).
+    """
+    n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]
+    w = q[0]
+    x = q[1]
+    y = q[2]
+    z = q[3]
+    roll = math.atan2(2.0 * (w * x + y * z), n2 - 2.0 * (x * x + y * y))
+    s = 2.0 * (w * y - x * z) / n2
+    pitch = math.asin(min(max(s, -1.0), 1.0))
+    yaw = math.atan2(2.0 * (w * z + x * y), n2 - 2.0 * (y * y + z * z))
+    return roll, pitch, yaw
+
+
+@numba.njit(cache=True)
+def rpy_to_quat(roll: float, pitch: float, yaw: float, out: np.ndarray) -> None:
+    """Write ``q = qz(yaw) ⊗ qy(pitch) ⊗ qx(roll)`` ([w, x, y, z], w ≥ 0) into ``out`` (4,)."""
+    cr = math.cos(0.5 * roll)
+    sr = math.sin(0.5 * roll)
+    cp = math.cos(0.5 * pitch)
+    sp = math.sin(0.5 * pitch)
+    cy = math.cos(0.5 * yaw)
+    sy = math.sin(0.5 * yaw)
+    w = cr * cp * cy + sr * sp * sy
+    sign = 1.0 if w >= 0.0 else -1.0
+    out[0] = sign * w
+    out[1] = sign * (sr * cp * cy - cr * sp * sy)
+    out[2] = sign * (cr * sp * cy + sr * cp * sy)
+    out[3] = sign * (cr * cp * sy - sr * sp * cy)
+
+
+@numba.njit(cache=True)
+def thrust_vector_to_attitude(a_des_W: np.ndarray, yaw_ref: float, max_tilt: float) -> tuple[float, float, float]:
+    """Map a desired acceleration to ``(roll_ref, pitch_ref, collective_accel)`` at heading ``yaw_ref``.
+
+    The thrust must supply the specific force ``f = a_des + g e_z`` (m/s²), so ``z_B,des = f/|f|``.
+    Vertical first: ``f_z`` is floored just above 0 (thrust cannot pull down), then the
+    horizontal part is shortened, direction kept, until the tilt ``acos(z_B·e_z)`` is at most
+    ``max_tilt``. With ``b = Rz(−yaw) f/|f|`` (f seen in the yaw frame) the ZYX angles with
+    ``R_WB e_z = z_B,des`` are ``roll = −asin(b_y)``, ``pitch = atan2(b_x, b_z)``.
+
+    Args:
+        a_des_W: desired acceleration in W, m/s², shape (3,).
+        yaw_ref: heading, rad.
+        max_tilt: tilt limit, rad, in (0, π/2).
+
+    Returns:
+        roll_ref, pitch_ref (rad) and the collective specific thrust |f| (m/s²; thrust = mass · |f|).
+    """
+    fx = a_des_W[0]
+    fy = a_des_W[1]
+    fz = max(a_des_W[2] + GRAVITY, _MIN_VERTICAL_ACCEL)
+    h = math.sqrt(fx * fx + fy * fy)
+    h_max = fz * math.tan(max_tilt)
+    if h > h_max:
+        fx *= h_max / h
+        fy *= h_max / h
+    f = math.sqrt(fx * fx + fy * fy + fz * fz)
+    cy = math.cos(yaw_ref)
+    sy = math.sin(yaw_ref)
+    bx = (cy * fx + sy * fy) / f
+    by = (-sy * fx + cy * fy) / f
+    bz = fz / f
+    roll = -math.asin(min(max(by, -1.0), 1.0))
+    pitch = math.atan2(bx, bz)
+    return roll, pitch, f
+
+
+@numba.njit(cache=True)
+def euler_rates_to_body_rates(roll: float, pitch: float, droll: float, dpitch: float,
+                              dyaw: float) -> tuple[float, float, float]:
+    """Body rates ``(p, q, r)`` (rad/s) from ZYX Euler-angle rates (rad/s) at the given roll and pitch::
+
+        p = roll̇ − sin(pitch) yaẇ
+        q = cos(roll) pitcḣ + sin(roll) cos(pitch) yaẇ
+        r = −sin(roll) pitcḣ + cos(roll) cos(pitch) yaẇ
+    """
+    sr = math.sin(roll)
+    cr = math.cos(roll)
+    sp = math.sin(pitch)
+    cp = math.cos(pitch)
+    p = droll - sp * dyaw
+    q = cr * dpitch + sr * cp * dyaw
+    r = -sr * dpitch + cr * cp * dyaw
+    return p, q, r
+
+
+@numba.njit(cache=True)
+def attitude_error_rates(q: np.ndarray, roll_ref: float, pitch_ref: float, yaw_ref: float,
+                         gains: np.ndarray, state: np.ndarray, dt: float, out: np.ndarray) -> None:
+    """One attitude-loop tick: body-rate commands (rad/s) that drive ``q`` to the reference angles.
+
+    Each ZYX angle has a PID (:func:`racemj.control.pid.pid_step_angle`, so the yaw error and its
+    derivative are wrapped) whose output is that angle's rate command; these are mapped to body
+    rates with :func:`euler_rates_to_body_rates` at the present roll and pitch.
+
+    Args:
+        q: attitude ``q_WB`` [w, x, y, z], shape (4,).
+        roll_ref, pitch_ref, yaw_ref: reference ZYX angles, rad.
+        gains: PID gains rows for roll, pitch, yaw, shape (3, PID_GAINS_SIZE).
+        state: PID state rows for roll, pitch, yaw, shape (3, PID_STATE_SIZE), updated in place.
+        dt: attitude-loop sample time, s.
+        out: body-rate commands (p, q, r), rad/s, shape (3,), written in place.
+    """
+    roll, pitch, yaw = quat_to_rpy(q)
+    droll = pid_step_angle(gains[0], state[0], roll_ref, roll, dt)
+    dpitch = pid_step_angle(gains[1], state[1], pitch_ref, pitch, dt)
+    dyaw = pid_step_angle(gains[2], state[2], yaw_ref, yaw, dt)
+    p, qr, r = euler_rates_to_body_rates(roll, pitch, droll, dpitch, dyaw)
+    out[0] = p
+    out[1] = qr
+    out[2] = r

@@ -1,0 +1,276 @@
+"""Cascade gains: which loops exist, their rates, defaults, and strict YAML load/save.
+
+The cascade (rates in Hz, each must divide the physics rate exactly)::
+
+    guidance ─ p_ref, yaw_ref ─▶ position x, y  (pos_hz, 100)  ─ a_xy,des (m/s²) ─┐
+                                 altitude z     (alt_hz, 100)  ─ a_z,des  (m/s²) ─┤
+        thrust_vector_to_attitude(a_des, yaw_ref, max_tilt) ◀────────────────────┘
+            ├─ collective specific thrust (m/s²) × mass ─▶ T (N)
+            └─ roll_ref, pitch_ref ─▶ attitude roll, pitch, yaw (att_hz, 500) ─ body rates (rad/s)
+                                      ─▶ body rate p, q, r  (rate_hz, 1000) ─ τ_B (N·m) ─▶ mixer
+
+The position loops act on world-frame x and y errors (m) and output world-frame acceleration;
+their derivative term (on measurement) is the velocity damping, so there is no separate velocity
+loop — the x–y position loop is the one the paper's Table 3 requirements are stated for.
+Attitude loops act on ZYX angle errors (rad) and output Euler-angle rates, mapped to body rates
+(:func:`racemj.control.attitude.attitude_error_rates`). Rate loops act on body-rate errors
+(rad/s) and output body torques (N·m).
+
+YAML layout (all keys optional; missing ones keep the base gains, :data:`DEFAULT_GAINS` by
+default; ``null`` limits mean unlimited)::
+
+    rate_hz: 1000
+    att_hz: 500
+    pos_hz: 100
+    alt_hz: 100
+    max_tilt_deg: 60
+    rate_roll: {kp: 0.12, ki: 1.0, kd: 0.0025, n: 200, out_min: -1.0, out_max: 1.0,
+                i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0}
+    ...
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from ..conventions import DEG
+from ..errors import RacemjError, config_error
+from ..yamlio import check_keys, load_yaml, number
+from .pid import ANTI_WINDUP_MODES, PID_GAINS_SIZE, PIDGains
+
+LOOP_NAMES = ("rate_roll", "rate_pitch", "rate_yaw", "att_roll", "att_pitch", "att_yaw", "pos_x", "pos_y", "alt")
+"""Loop order of :meth:`CascadeGains.as_array` rows."""
+RATE_ROLL, RATE_PITCH, RATE_YAW, ATT_ROLL, ATT_PITCH, ATT_YAW, POS_X, POS_Y, ALT = range(len(LOOP_NAMES))
+N_LOOPS = len(LOOP_NAMES)
+
+_PID_KEYS = ("kp", "ki", "kd", "n", "out_min", "out_max", "i_limit", "d_on_measurement", "anti_windup", "kb")
+_RATE_KEYS = ("rate_hz", "att_hz", "pos_hz", "alt_hz")
+_TOP_KEYS = _RATE_KEYS + ("max_tilt_deg",) + LOOP_NAMES
+_RATE_TOL = 1e-9
+
+
+def check_loop_rates(physics_hz: float, rate_hz: float, att_hz: float, pos_hz: float,
+                     alt_hz: float | None = None, source: Any = None) -> tuple[int, ...]:
+    """Physics steps per tick of each loop, ``(n_rate, n_att, n_pos[, n_alt])``.
+
+    Every loop rate (Hz) must divide the physics rate (Hz) exactly, e.g. 1000 Hz physics with a
+    300 Hz position loop is rejected with a :class:`RacemjError` naming the loop.
+    """
+    physics_hz = number(physics_hz, source, "physics_hz", positive=True)
+    loops = {"rate_hz": rate_hz, "att_hz": att_hz, "pos_hz": pos_hz}
+    if alt_hz is not None:
+        loops["alt_hz"] = alt_hz
+    steps = []
+    for key, hz in loops.items():
+        hz = number(hz, source, key, positive=True)
+        ratio = physics_hz / hz
+        n = round(ratio)
+        if n < 1 or abs(ratio - n) > _RATE_TOL * ratio:
+            raise config_error(source, key, hz, f"a loop rate that divides the physics rate {physics_hz:g} Hz "
+                                                f"exactly (e.g. {physics_hz / max(n, 1):g} Hz)")
+        steps.append(n)
+    return tuple(steps)
+
+
+@dataclass(frozen=True)
+class CascadeGains:
+    """All PID loops of the cascade, their rates (Hz) and the tilt limit (rad); see module docstring."""
+
+    rate_roll: PIDGains
+    rate_pitch: PIDGains
+    rate_yaw: PIDGains
+    att_roll: PIDGains
+    att_pitch: PIDGains
+    att_yaw: PIDGains
+    pos_x: PIDGains
+    pos_y: PIDGains
+    alt: PIDGains
+    rate_hz: float = 1000.0
+    att_hz: float = 500.0
+    pos_hz: float = 100.0
+    alt_hz: float = 100.0
+    max_tilt: float = 60.0 * DEG
+
+    def __post_init__(self) -> None:
+        for key in _RATE_KEYS:
+            value = getattr(self, key)
+            if not (math.isfinite(value) and value > 0.0):
+                raise config_error(None, f"gains.{key}", value, "a loop rate > 0 Hz")
+        if not (self.rate_hz >= self.att_hz >= self.pos_hz):
+            raise config_error(None, "gains.att_hz", self.att_hz,
+                               f"inner loops at least as fast as outer: pos_hz {self.pos_hz:g} <= att_hz <= "
+                               f"rate_hz {self.rate_hz:g}")
+        if not (0.0 < self.max_tilt < 0.5 * math.pi):
+            raise config_error(None, "gains.max_tilt_deg", self.max_tilt / DEG, "a tilt limit in (0, 90) deg")
+        for name in LOOP_NAMES:
+            if not isinstance(getattr(self, name), PIDGains):
+                raise config_error(None, f"gains.{name}", getattr(self, name), "a PIDGains")
+
+    def loop(self, name: str) -> PIDGains:
+        """The gains of loop ``name`` (one of :data:`LOOP_NAMES`)."""
+        if name not in LOOP_NAMES:
+            raise config_error(None, "gains.loop", name, "one of " + ", ".join(LOOP_NAMES))
+        return getattr(self, name)
+
+    def as_array(self) -> np.ndarray:
+        """Gains rows of all loops, float64 shape (N_LOOPS, PID_GAINS_SIZE), rows in LOOP_NAMES order."""
+        out = np.empty((N_LOOPS, PID_GAINS_SIZE))
+        for i, name in enumerate(LOOP_NAMES):
+            out[i] = getattr(self, name).as_row()
+        return out
+
+    def steps_per_tick(self, physics_hz: float) -> tuple[int, int, int, int]:
+        """Physics steps per tick of the rate, attitude, position and altitude loops."""
+        return check_loop_rates(physics_hz, self.rate_hz, self.att_hz, self.pos_hz, self.alt_hz)
+
+
+def _pid(loop: str, kp: float, ki: float, kd: float, n: float, limit: float, i_limit: float) -> PIDGains:
+    return PIDGains(kp=kp, ki=ki, kd=kd, n=n, out_min=-limit, out_max=limit, i_limit=i_limit,
+                    d_on_measurement=True, anti_windup="clamp", loop=loop)
+
+
+# Starting point for a 0.6 kg 5-inch quad, I ≈ (2e-3, 2e-3, 4e-3) kg·m², motor lag ≈ 33 ms.
+# Designed with python-control on per-axis hover plants (rate: 1/(I s) with the motor lag and a
+# 1 ms delay; attitude: closed rate loop / s; position: closed attitude loop / s² with a 10 ms
+# delay). Crossover, phase margin, gain margin: roll/pitch rate 47 rad/s, 62°, 27 dB; yaw rate
+# 25 rad/s, 57°, 34 dB; roll/pitch attitude 11 rad/s, 81°, 19 dB; yaw attitude 7 rad/s, 82°; x–y
+# position 3.6 rad/s, 44°, 16 dB; altitude 4.6 rad/s, 45°, 19 dB — each loop 3–4× slower than the
+# one inside it. The x–y loop is slower than the paper's Table 3 asks (rise 0.12–0.35 s is met,
+# settling 0.42–0.62 s is not); per-airframe tuning with python-control is expected to replace these.
+DEFAULT_GAINS = CascadeGains(
+    rate_roll=_pid("rate_roll", 0.12, 1.0, 0.0025, 200.0, limit=1.0, i_limit=0.2),    # N·m per rad/s
+    rate_pitch=_pid("rate_pitch", 0.12, 1.0, 0.0025, 200.0, limit=1.0, i_limit=0.2),
+    rate_yaw=_pid("rate_yaw", 0.12, 0.8, 0.002, 200.0, limit=0.3, i_limit=0.1),
+    att_roll=_pid("att_roll", 10.0, 0.0, 0.0, 100.0, limit=12.0, i_limit=1.0),        # rad/s per rad
+    att_pitch=_pid("att_pitch", 10.0, 0.0, 0.0, 100.0, limit=12.0, i_limit=1.0),
+    att_yaw=_pid("att_yaw", 6.0, 0.0, 0.0, 100.0, limit=6.0, i_limit=1.0),
+    pos_x=_pid("pos_x", 5.0, 0.2, 3.5, 60.0, limit=20.0, i_limit=2.0),               # m/s² per m
+    pos_y=_pid("pos_y", 5.0, 0.2, 3.5, 60.0, limit=20.0, i_limit=2.0),
+    alt=_pid("alt", 10.0, 1.0, 4.0, 40.0, limit=15.0, i_limit=3.0),
+)
+"""Default cascade gains (rate → N·m, attitude → rad/s, position and altitude → m/s²)."""
+
+
+def _limit_to_yaml(x: float) -> float | None:
+    return None if math.isinf(x) else float(x)
+
+
+def gains_to_dict(gains: CascadeGains) -> dict:
+    """A plain dict in the YAML layout (unlimited limits as None, tilt in degrees)."""
+    out: dict[str, Any] = {key: float(getattr(gains, key)) for key in _RATE_KEYS}
+    out["max_tilt_deg"] = float(round(gains.max_tilt / DEG, 12))
+    for name in LOOP_NAMES:
+        g = getattr(gains, name)
+        out[name] = {
+            "kp": float(g.kp), "ki": float(g.ki), "kd": float(g.kd), "n": float(g.n),
+            "out_min": _limit_to_yaml(g.out_min), "out_max": _limit_to_yaml(g.out_max),
+            "i_limit": _limit_to_yaml(g.i_limit), "d_on_measurement": bool(g.d_on_measurement),
+            "anti_windup": g.anti_windup, "kb": float(g.kb),
+        }
+    return out
+
+
+def _pid_from_dict(d: Any, base: PIDGains, loop: str, source: Any, key: str) -> PIDGains:
+    if not isinstance(d, dict):
+        raise config_error(source, key, d, "a mapping of PID keys: " + ", ".join(_PID_KEYS))
+    check_keys(d, _PID_KEYS, source, prefix=f"{key}.")
+    kw: dict[str, Any] = {}
+    for name in ("kp", "ki", "kd", "kb"):
+        if name in d:
+            kw[name] = number(d[name], source, f"{key}.{name}", nonneg=True)
+    if "n" in d:
+        kw["n"] = number(d["n"], source, f"{key}.n", positive=True)
+    for name, unlimited in (("out_min", -math.inf), ("out_max", math.inf), ("i_limit", math.inf)):
+        if name in d:
+            kw[name] = unlimited if d[name] is None else number(d[name], source, f"{key}.{name}")
+    if "i_limit" in kw and kw["i_limit"] <= 0.0:
+        raise config_error(source, f"{key}.i_limit", d["i_limit"], "a number > 0, or null for unlimited")
+    if "d_on_measurement" in d:
+        if not isinstance(d["d_on_measurement"], bool):
+            raise config_error(source, f"{key}.d_on_measurement", d["d_on_measurement"], "true or false")
+        kw["d_on_measurement"] = d["d_on_measurement"]
+    if "anti_windup" in d:
+        if d["anti_windup"] not in ANTI_WINDUP_MODES:
+            raise config_error(source, f"{key}.anti_windup", d["anti_windup"], "one of " + ", ".join(ANTI_WINDUP_MODES))
+        kw["anti_windup"] = d["anti_windup"]
+    lo = kw.get("out_min", base.out_min)
+    hi = kw.get("out_max", base.out_max)
+    if not lo < hi:
+        raise config_error(source, f"{key}.out_min", lo, f"a number < out_max = {hi}")
+    return replace(base, loop=loop, **kw)
+
+
+def gains_from_dict(d: Any, source: Any = None, prefix: str = "", base: CascadeGains = DEFAULT_GAINS) -> CascadeGains:
+    """Build :class:`CascadeGains` from the YAML layout; missing keys keep ``base``.
+
+    Unknown keys, wrong types, negative gains and inconsistent limits raise :class:`RacemjError`
+    naming ``source`` (a file) and the dotted key (``prefix`` + key, e.g. ``rate_roll.kp``).
+    """
+    if not isinstance(d, dict):
+        raise config_error(source, prefix.rstrip(".") or "gains", d, "a mapping of gains keys")
+    check_keys(d, _TOP_KEYS, source, prefix=prefix)
+    kw: dict[str, Any] = {}
+    for key in _RATE_KEYS:
+        if key in d:
+            kw[key] = number(d[key], source, prefix + key, positive=True)
+    if "max_tilt_deg" in d:
+        tilt = number(d["max_tilt_deg"], source, prefix + "max_tilt_deg", positive=True)
+        if tilt >= 90.0:
+            raise config_error(source, prefix + "max_tilt_deg", d["max_tilt_deg"], "a tilt limit in (0, 90) deg")
+        kw["max_tilt"] = tilt * DEG
+    for name in LOOP_NAMES:
+        if name in d:
+            kw[name] = _pid_from_dict(d[name], getattr(base, name), name, source, prefix + name)
+    try:
+        return replace(base, **kw)
+    except RacemjError as exc:  # cross-field checks (loop-rate nesting): add the file
+        if source is None:
+            raise
+        raise RacemjError(f"{source}: {exc}") from None
+
+
+def load_gains(path: str | Path, base: CascadeGains = DEFAULT_GAINS) -> CascadeGains:
+    """Load cascade gains from a YAML file (safe loader; errors name the file and key)."""
+    path = Path(path)
+    return gains_from_dict(load_yaml(path), source=path, base=base)
+
+
+def save_gains(gains: CascadeGains, path: str | Path, header: str = "") -> None:
+    """Write ``gains`` as YAML, each ``header`` line as a comment on top; atomic (no half-written file)."""
+    path = Path(path)
+    lines = [f"# {line}".rstrip() for line in header.splitlines()]
+    text = "\n".join(lines) + ("\n" if lines else "")
+    text += yaml.safe_dump(gains_to_dict(gains), sort_keys=False, default_flow_style=None, width=120)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+REFERENCE_PAPER_GAINS_FILE = Path(__file__).with_name("reference_paper_gains.yaml")
+"""The paper's Tables 4 and 9–11 transcribed (normalised-voltage units; a reference, not defaults)."""
+
+
+def load_reference_paper_gains() -> dict:
+    """The seed paper's published gains as a plain dict (see the file's comments for units)."""
+    return load_yaml(REFERENCE_PAPER_GAINS_FILE)
+
+
+__all__ = [
+    "ALT", "ATT_PITCH", "ATT_ROLL", "ATT_YAW", "CascadeGains", "DEFAULT_GAINS", "LOOP_NAMES", "N_LOOPS",
+    "POS_X", "POS_Y", "RATE_PITCH", "RATE_ROLL", "RATE_YAW", "REFERENCE_PAPER_GAINS_FILE", "check_loop_rates",
+    "gains_from_dict", "gains_to_dict", "load_gains", "load_reference_paper_gains", "save_gains",
+]

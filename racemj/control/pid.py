@@ -1,0 +1,256 @@
+"""Discrete PID in Simulink's parallel form with a filtered derivative.
+
+Continuous law (the paper's, with filter coefficient ``N``)::
+
+    u = Kp e + Ki ∫e dt + Kd · N s/(s + N) · e
+
+Discretisation (sample time ``dt``, step k):
+
+* Integrator — backward Euler: ``I_k = I_{k-1} + Ki dt e_k``. It uses the present error, so the
+  integral acts without the one-sample delay of Simulink's default *forward* Euler
+  (``I_k = I_{k-1} + Ki dt e_{k-1}``); both agree to O(dt).
+* Derivative filter — exact (pole-matched) for an error that varies linearly between samples::
+
+      a   = exp(−N dt)
+      D_k = a D_{k-1} + Kd (1 − a)/dt · (e_k − e_{k-1})
+
+  ``D`` is ``Kd · de/dt`` through the low-pass ``N/(s + N)``; with ``de/dt`` constant over a step
+  this update is the exact solution. The pole ``a`` lies in (0, 1) for every ``N dt``, so the
+  filter never rings or goes unstable, and a ramp gives exactly ``Kd · slope``. Simulink's forward
+  Euler (pole ``1 − N dt``) is unstable for ``N dt > 2`` and Tustin (pole
+  ``(1 − N dt/2)/(1 + N dt/2)``) rings for ``N dt > 2`` — the paper's ``N = 170`` at its 0.01 s
+  sample time has ``N dt = 1.7``. A unit error step gives ``D_k = Kd (1 − a)/dt · a^k``, the
+  sampled ``Kd N e^{−N t}`` times ``(1 − e^{−N dt})/(N dt) ≈ 1 − N dt/2``.
+
+Options: derivative on measurement (differentiate ``−y`` instead of ``e``, so setpoint jumps give no
+derivative kick), output limits, an integral limit ``|I| ≤ i_limit`` (in output units), and
+anti-windup by clamping (conditional integration: the integrator holds while the output is
+saturated and the error would drive it further) or by back-calculation (the integrator is bled by
+``kb dt (u_sat − u)``). :func:`pid_reset` clears the state; the first step after a reset takes no
+derivative of the jump from zero.
+
+Compiled-loop layout: a gains row (float64, length :data:`PID_GAINS_SIZE`, indices ``KP ...``) made
+by :meth:`PIDGains.as_row`, and a state row (length :data:`PID_STATE_SIZE`, indices ``INTEG ...``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numba
+import numpy as np
+
+from ..errors import config_error
+
+# Gains row indices.
+KP = 0
+KI = 1
+KD = 2
+N = 3
+OUT_MIN = 4
+OUT_MAX = 5
+I_LIMIT = 6
+D_ON_MEAS = 7
+AW_MODE = 8
+KB = 9
+PID_GAINS_SIZE = 10
+
+# State row indices.
+INTEG = 0   # integral term I (output units, already multiplied by Ki)
+DSTATE = 1  # filtered derivative term D (output units)
+PREV = 2    # previous differentiated signal (e or −y)
+INIT = 3    # 0.0 until the first step after a reset
+PID_STATE_SIZE = 4
+
+# Anti-windup modes stored at AW_MODE.
+AW_NONE = 0.0
+AW_CLAMP = 1.0
+AW_BACK_CALCULATION = 2.0
+ANTI_WINDUP_MODES = {"none": AW_NONE, "clamp": AW_CLAMP, "back_calculation": AW_BACK_CALCULATION}
+
+
+@dataclass(frozen=True)
+class PIDGains:
+    """Gains and limits of one PID loop (output units depend on the loop).
+
+    Args:
+        kp: proportional gain, output/error.
+        ki: integral gain, output/(error·s).
+        kd: derivative gain, output·s/error.
+        n: derivative filter coefficient N, rad/s (> 0).
+        out_min, out_max: output limits (may be ±inf); out_min < out_max.
+        i_limit: bound on |integral term|, output units (> 0, may be inf).
+        d_on_measurement: differentiate −measurement instead of the error (no derivative kick).
+        anti_windup: "clamp" (conditional integration), "back_calculation" or "none".
+        kb: back-calculation gain, 1/s (used with "back_calculation" only).
+        loop: the loop's name, used only in error messages (``gains.<loop>.<key>``).
+    """
+
+    kp: float
+    ki: float = 0.0
+    kd: float = 0.0
+    n: float = 100.0
+    out_min: float = -math.inf
+    out_max: float = math.inf
+    i_limit: float = math.inf
+    d_on_measurement: bool = False
+    anti_windup: str = "clamp"
+    kb: float = 0.0
+    loop: str = field(default="pid", compare=False)
+
+    def __post_init__(self) -> None:
+        key = f"gains.{self.loop}"
+        for name in ("kp", "ki", "kd", "kb"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0.0):
+                raise config_error(None, f"{key}.{name}", value, "a finite number >= 0")
+        if not (math.isfinite(self.n) and self.n > 0.0):
+            raise config_error(None, f"{key}.n", self.n, "a finite derivative filter coefficient > 0 (rad/s)")
+        if math.isnan(self.out_min) or math.isnan(self.out_max) or not self.out_min < self.out_max:
+            raise config_error(None, f"{key}.out_min", self.out_min, f"a number < out_max = {self.out_max}")
+        if math.isnan(self.i_limit) or self.i_limit <= 0.0:
+            raise config_error(None, f"{key}.i_limit", self.i_limit, "a number > 0 (or unlimited)")
+        if self.anti_windup not in ANTI_WINDUP_MODES:
+            raise config_error(None, f"{key}.anti_windup", self.anti_windup, "one of " + ", ".join(ANTI_WINDUP_MODES))
+
+    def as_row(self) -> np.ndarray:
+        """The gains row for :func:`pid_step`, float64 shape (PID_GAINS_SIZE,)."""
+        row = np.zeros(PID_GAINS_SIZE)
+        row[KP], row[KI], row[KD], row[N] = self.kp, self.ki, self.kd, self.n
+        row[OUT_MIN], row[OUT_MAX], row[I_LIMIT] = self.out_min, self.out_max, self.i_limit
+        row[D_ON_MEAS] = 1.0 if self.d_on_measurement else 0.0
+        row[AW_MODE] = ANTI_WINDUP_MODES[self.anti_windup]
+        row[KB] = self.kb
+        return row
+
+
+def new_pid_state(n_loops: int | None = None) -> np.ndarray:
+    """A zeroed state row (PID_STATE_SIZE,) or block (n_loops, PID_STATE_SIZE)."""
+    return np.zeros(PID_STATE_SIZE if n_loops is None else (n_loops, PID_STATE_SIZE))
+
+
+@numba.njit(cache=True)
+def wrap_angle(x: float) -> float:
+    """Wrap an angle to [−π, π), rad."""
+    return (x + math.pi) % (2.0 * math.pi) - math.pi
+
+
+@numba.njit(cache=True)
+def pid_reset(state: np.ndarray) -> None:
+    """Zero a PID state row in place (integral, derivative filter, history)."""
+    for i in range(PID_STATE_SIZE):
+        state[i] = 0.0
+
+
+@numba.njit(cache=True)
+def _pid_core(gains, state, error, d_signal, wrap, dt):
+    """One PID step given the error and the signal to differentiate; see the module docstring."""
+    if state[INIT] == 0.0:
+        # First step after a reset: no derivative of the jump from the zeroed history.
+        state[PREV] = d_signal
+        state[DSTATE] = 0.0
+        state[INIT] = 1.0
+    delta = d_signal - state[PREV]
+    if wrap:
+        delta = wrap_angle(delta)
+    state[PREV] = d_signal
+
+    kd = gains[KD]
+    if kd != 0.0:
+        a = math.exp(-gains[N] * dt)
+        state[DSTATE] = a * state[DSTATE] + kd * (1.0 - a) / dt * delta
+    d_term = state[DSTATE]
+    p_term = gains[KP] * error
+
+    lo = gains[OUT_MIN]
+    hi = gains[OUT_MAX]
+    i_lim = gains[I_LIMIT]
+    i_old = state[INTEG]
+    i_new = i_old
+    ki = gains[KI]
+    if ki != 0.0:
+        i_new = min(max(i_old + ki * dt * error, -i_lim), i_lim)
+        v = p_term + i_new + d_term
+        mode = gains[AW_MODE]
+        if mode == AW_CLAMP:
+            # Conditional integration: hold while saturated and the error pushes further out.
+            if (v > hi and error > 0.0) or (v < lo and error < 0.0):
+                i_new = i_old
+        elif mode == AW_BACK_CALCULATION:
+            v_sat = min(max(v, lo), hi)
+            i_new += min(gains[KB] * dt, 1.0) * (v_sat - v)
+            i_new = min(max(i_new, -i_lim), i_lim)
+    state[INTEG] = i_new
+    return min(max(p_term + i_new + d_term, lo), hi)
+
+
+@numba.njit(cache=True)
+def pid_step(gains: np.ndarray, state: np.ndarray, setpoint: float, measurement: float, dt: float) -> float:
+    """Advance one PID by ``dt`` (s) and return the saturated output ``u``.
+
+    Args:
+        gains: gains row, shape (PID_GAINS_SIZE,), from :meth:`PIDGains.as_row`.
+        state: state row, shape (PID_STATE_SIZE,), updated in place.
+        setpoint, measurement: reference r and measured y; the error is ``e = r − y``.
+        dt: sample time, s (> 0).
+    """
+    error = setpoint - measurement
+    d_signal = -measurement if gains[D_ON_MEAS] != 0.0 else error
+    return _pid_core(gains, state, error, d_signal, False, dt)
+
+
+@numba.njit(cache=True)
+def pid_step_angle(gains: np.ndarray, state: np.ndarray, setpoint: float, measurement: float, dt: float) -> float:
+    """:func:`pid_step` for angles (rad): the error and the derivative increments are wrapped to [−π, π)."""
+    error = wrap_angle(setpoint - measurement)
+    d_signal = -measurement if gains[D_ON_MEAS] != 0.0 else error
+    return _pid_core(gains, state, error, d_signal, True, dt)
+
+
+def pid_transfer_function(g: PIDGains, dt: float | None = None) -> tuple[list[float], list[float]]:
+    """Numerator and denominator (highest power first) of the linear PID, limits ignored.
+
+    ``dt=None`` gives the continuous ``C(s) = Kp + Ki/s + Kd N s/(s + N)``; a sample time gives the
+    z-domain transfer function of exactly what :func:`pid_step` computes (unsaturated, from zero
+    history; the first step after a reset differs only in taking no derivative)::
+
+        C(z) = Kp + Ki dt z/(z − 1) + Kd (1 − a)/dt · (z − 1)/(z − a),   a = exp(−N dt)
+
+    Terms with zero gain are left out, so there are no cancelling pole–zero pairs. With
+    ``d_on_measurement`` this is still the feedback path (from −y); only the setpoint path differs.
+    Pass the
+    result to ``control.tf(num, den)`` or ``control.tf(num, den, dt)``; see :func:`pid_tf`.
+    """
+    kp, ki, kd, n = g.kp, g.ki, g.kd, g.n
+    if dt is None:
+        if ki == 0.0 and kd == 0.0:
+            return [kp], [1.0]
+        if kd == 0.0:
+            return [kp, ki], [1.0, 0.0]
+        if ki == 0.0:
+            return [kp + kd * n, kp * n], [1.0, n]
+        return [kp + kd * n, kp * n + ki, ki * n], [1.0, n, 0.0]
+    if not dt > 0.0:
+        raise config_error(None, "dt", dt, "a sample time > 0 s")
+    a = math.exp(-n * dt)
+    kdd = kd * (1.0 - a) / dt
+    ki_dt = ki * dt
+    if ki == 0.0 and kd == 0.0:
+        return [kp], [1.0]
+    if kd == 0.0:
+        return [kp + ki_dt, -kp], [1.0, -1.0]
+    if ki == 0.0:
+        return [kp + kdd, -(kp * a + kdd)], [1.0, -a]
+    # Kp (z−1)(z−a) + Ki dt z (z−a) + Kd' (z−1)²  over  (z−1)(z−a)
+    num = [kp + ki_dt + kdd, -kp * (1.0 + a) - ki_dt * a - 2.0 * kdd, kp * a + kdd]
+    den = [1.0, -(1.0 + a), a]
+    return num, den
+
+
+def pid_tf(g: PIDGains, dt: float | None = None):
+    """The PID as a ``control.TransferFunction`` (continuous, or discrete with sample time ``dt``)."""
+    import control  # lazily: the runtime never needs python-control
+
+    num, den = pid_transfer_function(g, dt)
+    return control.tf(num, den) if dt is None else control.tf(num, den, dt)
