@@ -1,0 +1,484 @@
+"""Propulsion parameters: frozen SI dataclasses, their calibrated defaults and the YAML mapping.
+
+Every default carries its derivation and source here, next to the number. The bench rows quoted
+are T-Motor's static test of the Velox V2 2207 2550 KV on 4S with a T5143S propeller, transcribed
+by fpv-db.com (CC BY 4.0) in ``shared/reference/racer-5in.md``:
+
+    ====== ======= ======== ======== =========
+    u      V (V)   I (A)    rpm      T (g)
+    ====== ======= ======== ======== =========
+    50 %   15.74   8.04     17 120   434.9
+    100 %  14.53   34.18    26 774   1195.2
+    ====== ======= ======== ======== =========
+
+``V`` and ``I`` are at the supply. :data:`BENCH_ROWS` holds them; :mod:`racemj.physics.steady`
+reproduces them with the defaults (a test asserts it) and ``fit_bench`` re-derives the fit.
+
+YAML section ``propulsion:`` (every key optional; units in the key names, converted once here)::
+
+    propulsion:
+      motor: {kv_rpm_per_v: 2550, resistance_ohm: 0.112, inductance_uh: 15, no_load_current_a: 1.9}
+      propeller: {diameter_in: 5.0, k_t: 1.40e-6, k_q: 1.54e-8, solidity: 0.12, lift_slope_per_rad: 4.0}
+      esc: {idle_duty: 0.057}
+      battery: {cells: 4, capacity_mah: 1500, internal_resistance_ohm: 0.030,
+                ocv_curve: [[0.0, 3.27], ..., [1.0, 4.20]]}   # per cell: [state of charge, volts]
+      drag: {cda_m2: [0.0098, 0.0110, 0.0160]}
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ..conventions import AIR_DENSITY, INCH, MAH, RPM
+from ..errors import RacemjError, config_error
+from ..yamlio import check_keys, number, vector
+
+_P = "propulsion."
+
+
+def _positive(value: float, key: str, what: str = "a finite number > 0", scale: float = 1.0) -> None:
+    """Check ``value > 0``; the message shows ``value·scale`` so it reads in the key's unit (µH, in, mAh)."""
+    if isinstance(value, bool) or not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+        shown = value * scale if isinstance(value, (int, float)) and not isinstance(value, bool) else value
+        raise config_error(None, _P + key, shown, what)
+
+
+def _in_range(value: float, key: str, lo: float, hi: float, what: str, lo_open: bool = False) -> None:
+    ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+    ok = ok and (value > lo if lo_open else value >= lo) and value <= hi
+    if not ok:
+        raise config_error(None, _P + key, value, what)
+
+
+def kv_to_ke(kv_rpm_per_v: float) -> float:
+    """Back-EMF constant from the KV rating: ``K_e = 60 / (2π K_v)``, V·s/rad (= N·m/A)."""
+    return 1.0 / (kv_rpm_per_v * RPM)
+
+
+def ke_to_kv(k_e: float) -> float:
+    """KV rating in rpm/V from ``K_e`` in V·s/rad."""
+    return 1.0 / (k_e * RPM)
+
+
+# --------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class MotorParams:
+    """Brushless motor as an average-value PMDC machine (SPEC §3, paper eq 4).
+
+    ``L di/dt = V − R i − K_e Ω``; shaft torque ``K_t (i − i_0·sign Ω)`` (friction and iron losses
+    as a no-load current). For an ideal machine in SI units ``K_t = K_e``.
+
+    Attributes:
+        k_e: back-EMF constant, V·s/rad (= N·m/A).
+        resistance: *effective* series resistance, Ω: winding + ESC switches + wiring. The datasheet
+            winding (43 mΩ) alone would predict ~33 000 rpm at full throttle, the bench gives 26 774.
+        inductance: phase inductance seen by the average-value model, H.
+        no_load_current: current that overcomes friction and iron losses, A.
+    """
+
+    k_e: float
+    resistance: float
+    inductance: float
+    no_load_current: float
+
+    def __post_init__(self) -> None:
+        _positive(self.k_e, "motor.k_e", "a number > 0 (V·s/rad; in YAML give kv_rpm_per_v)")
+        _positive(self.resistance, "motor.resistance_ohm")
+        _positive(self.inductance, "motor.inductance_uh", scale=1e6)
+        _in_range(self.no_load_current, "motor.no_load_current_a", 0.0, 1e3, "a number >= 0, A")
+
+    @property
+    def k_t(self) -> float:
+        """Torque constant, N·m/A (equal to ``k_e`` in SI)."""
+        return self.k_e
+
+    @property
+    def kv_rpm_per_v(self) -> float:
+        """KV rating, rpm/V."""
+        return ke_to_kv(self.k_e)
+
+    @property
+    def electrical_time_constant(self) -> float:
+        """``L / R``, s."""
+        return self.inductance / self.resistance
+
+    @classmethod
+    def from_kv(cls, kv_rpm_per_v: float, resistance: float, inductance: float,
+                no_load_current: float) -> MotorParams:
+        """Build from the KV rating (rpm/V) and SI resistance (Ω), inductance (H), no-load current (A)."""
+        _positive(kv_rpm_per_v, "motor.kv_rpm_per_v")
+        return cls(kv_to_ke(kv_rpm_per_v), resistance, inductance, no_load_current)
+
+
+DEFAULT_MOTOR = MotorParams.from_kv(
+    kv_rpm_per_v=2550.0,      # T-Motor Velox V2 2207 2550 KV: K_e = 3.745e-3 V·s/rad, kept at its KV value
+    resistance=0.112,         # least-squares fit to both bench rows (with idle_duty, k_T, k_Q); winding 43 mΩ
+    inductance=15e-6,         # ~10 µH measured phase-to-phase on a mini-quad motor; 15 µH gives L/R = 0.13 ms
+    no_load_current=1.9,      # Velox V2 2207 2550 KV datasheet: 1.9 A at 10 V
+)
+
+
+# --------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class PropellerParams:
+    """Fixed-pitch propeller: static coefficients plus the blade-element inflow sensitivity.
+
+    Static (bench) thrust ``T = k_T Ω²`` and drag torque ``Q = k_Q Ω²``. In flight the thrust is
+    ``T = a1 Ω² − a2 Ω (V_axial + v_i)`` coupled to momentum theory (see :mod:`.propeller`), with
+    the blade-element slope of an ideally twisted blade, ``C_T = (σ a / 4)(θ_tip − λ)``:
+
+        ``a2 = ρ A R σ a / 4``  N/((rad/s)·(m/s))        (:meth:`bem_slope`)
+        ``a1 = k_T + a2 √(k_T / (2ρA))``                  (:meth:`bem_gain`, exact ``k_T Ω²`` in hover)
+
+    Attributes:
+        diameter: propeller diameter, m.
+        k_t: static thrust coefficient, N/(rad/s)².
+        k_q: static drag-torque coefficient, N·m/(rad/s)².
+        solidity: blade area / disc area ``σ = N c / (π R)`` (thrust-weighted chord), –.
+        lift_slope: effective blade-section lift-curve slope ``a``, 1/rad.
+    """
+
+    diameter: float
+    k_t: float
+    k_q: float
+    solidity: float
+    lift_slope: float
+
+    def __post_init__(self) -> None:
+        _positive(self.diameter, "propeller.diameter_in", scale=1.0 / INCH)
+        _positive(self.k_t, "propeller.k_t", "a number > 0, N/(rad/s)^2")
+        _positive(self.k_q, "propeller.k_q", "a number > 0, N·m/(rad/s)^2")
+        _in_range(self.solidity, "propeller.solidity", 0.0, 1.0, "a number in (0, 1]", lo_open=True)
+        _in_range(self.lift_slope, "propeller.lift_slope_per_rad", 0.0, 2.0 * math.pi,
+                  "a number in (0, 2π] (thin-aerofoil limit), 1/rad", lo_open=True)
+
+    @property
+    def radius(self) -> float:
+        """Propeller radius, m."""
+        return 0.5 * self.diameter
+
+    @property
+    def disc_area(self) -> float:
+        """Disc area ``A = π R²``, m²."""
+        return math.pi * self.radius**2
+
+    def bem_slope(self, rho: float = AIR_DENSITY) -> float:
+        """Blade-element thrust loss per unit inflow ``a2 = ρ A R σ a / 4``, N/((rad/s)·(m/s))."""
+        return rho * self.disc_area * self.radius * self.solidity * self.lift_slope / 4.0
+
+    def bem_gain(self, rho: float = AIR_DENSITY) -> float:
+        """Blade-element Ω² gain ``a1 = k_T + a2 √(k_T/(2ρA))``, N/(rad/s)²."""
+        return self.k_t + self.bem_slope(rho) * math.sqrt(self.k_t / (2.0 * rho * self.disc_area))
+
+    def zero_thrust_advance_ratio(self, rho: float = AIR_DENSITY) -> float:
+        """Axial advance ratio ``J0 = V/(nD)`` at which the model's thrust reaches zero (``a1 Ω = a2 V``)."""
+        return 2.0 * math.pi * self.bem_gain(rho) / (self.bem_slope(rho) * self.diameter)
+
+
+DEFAULT_PROPELLER = PropellerParams(
+    # 5.0 in, not the bench's 5.1 in T5143S: the tightest seed frames (NSY230, NSY200) have 128.6 mm
+    # between front motor axes, so a 5.1 in (129.5 mm) disc would overlap. k_T and k_Q are the
+    # bench values (the 2.5 mm smaller disc is within the bench rows' scatter).
+    diameter=5.0 * INCH,
+    k_t=1.40e-6,   # least squares over both rows (1.33e-6 at 50 %, 1.49e-6 at 100 %); C_T = 4π² k_T/(ρD⁴) = 0.16 at 5.1 in
+    k_q=1.54e-8,   # K_t (I − I0) / Ω² at 100 % = 0.121 N·m / (2804 rad/s)²; LS refit 1.539e-8; k_Q/k_T = 0.011 m
+    # σ = 3 blades × 8 mm mean chord / (π × 63.5 mm) = 0.12. a = 4.0 /rad ≈ 0.64·2π: a thin cambered
+    # section at Re ≈ 3–6e4 with tip losses folded in. Together they put the model's zero-thrust
+    # axial advance ratio at J0 ≈ 0.92, just above the T5143S geometric pitch ratio 4.3/5.1 = 0.84, as
+    # measured props of that pitch do (cambered sections still lift at the geometric-pitch speed).
+    # This σ·a is the one uncertain number here; it alone sets how fast thrust falls with climb speed.
+    solidity=0.12,
+    lift_slope=4.0,
+)
+
+
+# --------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class EscParams:
+    """Average-value ESC: duty ``d = d_idle + (1 − d_idle) u`` for throttle command ``u ∈ [0, 1]``.
+
+    Attributes:
+        idle_duty: duty at zero throttle command, –, in [0, 0.3]. It is Betaflight's motor idle
+            (``dshot_idle_value``, default 5.5 %) and the throttle offset of the bench's ESC; 0 gives
+            the plain ``V = u·V_batt`` of SPEC §3.
+    """
+
+    idle_duty: float
+
+    def __post_init__(self) -> None:
+        _in_range(self.idle_duty, "esc.idle_duty", 0.0, 0.3, "a number in [0, 0.3]")
+
+
+# Least squares (relative errors of thrust, rpm and supply current, both rows, K_e held at the KV
+# value) gives d_idle = 0.0566, R = 0.1120 Ω, k_T = 1.402e-6, k_Q = 1.539e-8. A pure V = u·V_batt
+# ESC (d_idle = 0) cannot fit both rows: its best fit misses the 50 % row by −6.4 % rpm and −9.9 %
+# current, and with the 100 %-row R and k_Q it predicts 6.7 A instead of 8.04 A at 50 %.
+DEFAULT_ESC = EscParams(idle_duty=0.057)
+
+
+# --------------------------------------------------------------------------------------------
+# LiPo resting (open-circuit) voltage per cell against state of charge: the widely published
+# hobby chart (e.g. blog.ampow.com/lipo-voltage-chart): 4.20 V full, a flat 3.7–3.9 V plateau,
+# the knee below 10 % and 3.27 V (rested) at 0 %. Pairs (SoC, volts), SoC ascending 0 → 1.
+LIPO_OCV_CURVE: tuple[tuple[float, float], ...] = (
+    (0.00, 3.27), (0.05, 3.61), (0.10, 3.69), (0.15, 3.71), (0.20, 3.73), (0.25, 3.75),
+    (0.30, 3.77), (0.35, 3.79), (0.40, 3.80), (0.45, 3.82), (0.50, 3.84), (0.55, 3.85),
+    (0.60, 3.87), (0.65, 3.91), (0.70, 3.95), (0.75, 3.98), (0.80, 4.02), (0.85, 4.08),
+    (0.90, 4.11), (0.95, 4.15), (1.00, 4.20),
+)
+
+
+@dataclass(frozen=True)
+class BatteryParams:
+    """LiPo pack: open-circuit voltage from state of charge, a series resistance, a capacity.
+
+    ``V_batt = cells · V_oc,cell(SoC) − R_int I``, ``dSoC/dt = −I / capacity``.
+
+    Attributes:
+        cells: cells in series, integer ≥ 1.
+        capacity: charge capacity, C (1 mAh = 3.6 C).
+        internal_resistance: pack series resistance incl. leads and connector, Ω.
+        ocv_curve: per-cell open-circuit voltage as pairs (SoC, V), SoC strictly ascending from 0 to 1,
+            voltage non-decreasing.
+    """
+
+    cells: int
+    capacity: float
+    internal_resistance: float
+    ocv_curve: tuple[tuple[float, float], ...] = field(default=LIPO_OCV_CURVE)
+
+    def __post_init__(self) -> None:
+        if isinstance(self.cells, bool) or not isinstance(self.cells, (int, np.integer)) or self.cells < 1:
+            raise config_error(None, _P + "battery.cells", self.cells, "an integer >= 1")
+        _positive(self.capacity, "battery.capacity_mah", scale=1.0 / MAH)
+        _in_range(self.internal_resistance, "battery.internal_resistance_ohm", 0.0, 10.0, "a number in [0, 10], Ω")
+        curve = self.ocv_curve
+        key = _P + "battery.ocv_curve"
+        allowed = "a list of >= 2 [soc, volts] pairs, soc ascending from 0 to 1, volts > 0 and non-decreasing"
+        try:
+            pairs = tuple((float(s), float(v)) for s, v in curve)
+        except (TypeError, ValueError):
+            raise config_error(None, key, curve, allowed) from None
+        socs = [s for s, _ in pairs]
+        volts = [v for _, v in pairs]
+        ok = (len(pairs) >= 2 and all(map(math.isfinite, socs + volts)) and socs[0] == 0.0 and socs[-1] == 1.0
+              and all(b > a for a, b in zip(socs, socs[1:])) and volts[0] > 0
+              and all(b >= a for a, b in zip(volts, volts[1:])))
+        if not ok:
+            raise config_error(None, key, curve, allowed)
+        object.__setattr__(self, "ocv_curve", pairs)
+
+    @property
+    def soc_table(self) -> np.ndarray:
+        """State-of-charge breakpoints, shape (n,), ascending 0 → 1."""
+        return np.array([s for s, _ in self.ocv_curve])
+
+    @property
+    def cell_voltage_table(self) -> np.ndarray:
+        """Per-cell open-circuit voltage at :attr:`soc_table`, V, shape (n,)."""
+        return np.array([v for _, v in self.ocv_curve])
+
+    @property
+    def full_voltage(self) -> float:
+        """Open-circuit pack voltage when full, V (16.8 V for 4S)."""
+        return self.cells * self.ocv_curve[-1][1]
+
+    @property
+    def empty_voltage(self) -> float:
+        """Open-circuit pack voltage at SoC 0, V."""
+        return self.cells * self.ocv_curve[0][1]
+
+
+DEFAULT_BATTERY = BatteryParams(
+    cells=4,                    # SPEC §3: 4S default, 16.8 V full
+    capacity=1500.0 * MAH,      # 4S 1500 mAh, the common 5-inch race pack (171–189 g, racer-5in.md)
+    internal_resistance=0.030,  # ~7.5 mΩ/cell as chargers report for fresh 100C packs, plus XT60 and leads;
+                                # the bench supply itself showed ~46 mΩ (15.74 → 14.53 V over 8 → 34 A)
+    ocv_curve=LIPO_OCV_CURVE,
+)
+
+
+# --------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class DragParams:
+    """Quadratic body drag with per-axis body-frame areas: ``F_i = −½ ρ CdA_i |v| v_i`` (in B).
+
+    Attributes:
+        cda_B: drag areas ``Cd·A`` along body x (forward), y (left), z (up), m².
+    """
+
+    cda_B: tuple[float, float, float]
+
+    def __post_init__(self) -> None:
+        key = _P + "drag.cda_m2"
+        vals = self.cda_B
+        if not isinstance(vals, (tuple, list, np.ndarray)) or len(vals) != 3:
+            raise config_error(None, key, vals, "a list of 3 numbers >= 0, m^2")
+        for i, v in enumerate(vals):
+            if isinstance(v, bool) or not isinstance(v, (int, float, np.floating)) or not math.isfinite(v) or v < 0:
+                raise config_error(None, f"{key}[{i}]", v, "a number >= 0, m^2")
+        object.__setattr__(self, "cda_B", tuple(float(v) for v in vals))
+
+    def as_array(self) -> np.ndarray:
+        """``cda_B`` as a float64 array, shape (3,), for the compiled step."""
+        return np.array(self.cda_B, dtype=np.float64)
+
+
+# The seed paper's Table 7 operating point is level flight at 37.5 m/s with 55° tilt. Flying level
+# at tilt θ with thrust along z_B, the relative wind has body components (V cos θ, 0, V sin θ) and
+# the balance along x_B involves only gravity and the x drag: m g sin θ = ½ρ V² CdA_x cos θ, so
+# V = √(2 m g tan θ / (ρ CdA_x)) and CdA_x = 2·0.6·9.81·tan 55° / (1.225·37.5²) = 0.0098 m² for a
+# 0.6 kg racer (racer-5in.md: "CdA ≈ 0.01 m² along the flight direction"; UZH's quadratic
+# 0.015 N/(m/s)² is CdA 0.024 m², ArduPilot's freestyle model 0.032 m²). CdA_x is the frontal
+# silhouette (~0.007 m²: motors, arms edge-on, stack, camera, battery) at Cd ≈ 1.1 plus the rotors'
+# edgewise H-force. The planform CdA_z only sets the thrust needed (the tilted body makes
+# downforce ½ρV² sin θ cos θ (CdA_z − CdA_x)): 0.016 m² (plates, arms, battery, motors seen from
+# above, ~0.015 m², Cd ≈ 1.1) needs 14.6 N of thrust at the Table 7 point, 3.7 N per rotor, which the
+# propeller model gives at Ω ≈ 2500 rad/s in that inflow (the paper lists 25 253 rpm = 2645 rad/s).
+# Side CdA_y a little above frontal (the battery's long side). tests/test_physics.py checks the balance.
+DEFAULT_DRAG = DragParams(cda_B=(0.0098, 0.0110, 0.0160))
+
+
+# --------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class PropulsionParams:
+    """Everything between the battery and the air: motor, propeller, ESC, battery, body drag."""
+
+    motor: MotorParams = DEFAULT_MOTOR
+    propeller: PropellerParams = DEFAULT_PROPELLER
+    esc: EscParams = DEFAULT_ESC
+    battery: BatteryParams = DEFAULT_BATTERY
+    drag: DragParams = DEFAULT_DRAG
+
+
+DEFAULT_PROPULSION = PropulsionParams()
+
+
+# Bench rows (throttle, supply V, supply A, rpm, thrust g) from racer-5in.md (fpv-db.com, CC BY 4.0).
+BENCH_ROWS: tuple[tuple[float, float, float, float, float], ...] = (
+    (0.5, 15.74, 8.04, 17120.0, 434.9),
+    (1.0, 14.53, 34.18, 26774.0, 1195.2),
+)
+
+
+# --------------------------------------------------------------------------------------------
+_SECTIONS = ("motor", "propeller", "esc", "battery", "drag")
+_KEYS = {
+    "motor": ("kv_rpm_per_v", "resistance_ohm", "inductance_uh", "no_load_current_a"),
+    "propeller": ("diameter_in", "k_t", "k_q", "solidity", "lift_slope_per_rad"),
+    "esc": ("idle_duty",),
+    "battery": ("cells", "capacity_mah", "internal_resistance_ohm", "ocv_curve"),
+    "drag": ("cda_m2",),
+}
+
+
+def _section(data: Mapping, name: str, source: Any) -> Mapping:
+    sub = data.get(name, None)
+    if sub is None:
+        return {}
+    if not isinstance(sub, Mapping):
+        raise config_error(source, _P + name, sub, "a mapping of keys: " + ", ".join(_KEYS[name]))
+    check_keys(sub, _KEYS[name], source, prefix=f"{_P}{name}.")
+    return sub
+
+
+def propulsion_from_dict(data: Mapping | None, source: Any = None,
+                         base: PropulsionParams = DEFAULT_PROPULSION) -> PropulsionParams:
+    """Build :class:`PropulsionParams` from the YAML ``propulsion:`` mapping.
+
+    Args:
+        data: the mapping under ``propulsion:`` (None or {} gives ``base``).
+        source: the file it came from, named in error messages.
+        base: the values used for missing keys.
+
+    Raises:
+        RacemjError: unknown key, non-number, or a non-physical value; the message names source and key.
+    """
+    if data is None:
+        data = {}
+    if not isinstance(data, Mapping):
+        raise config_error(source, "propulsion", data, "a mapping with keys " + ", ".join(_SECTIONS))
+    check_keys(data, _SECTIONS, source, prefix=_P)
+
+    def num(sub: Mapping, sec: str, key: str, default: float, scale: float = 1.0, **kw: Any) -> float:
+        # a missing key keeps the base's SI value untouched (no unit round trip)
+        return number(sub[key], source, f"{_P}{sec}.{key}", **kw) * scale if key in sub else default
+
+    try:
+        m = _section(data, "motor", source)
+        b = base.motor
+        k_e = (kv_to_ke(number(m["kv_rpm_per_v"], source, _P + "motor.kv_rpm_per_v", positive=True))
+               if "kv_rpm_per_v" in m else b.k_e)
+        motor = MotorParams(
+            k_e,
+            num(m, "motor", "resistance_ohm", b.resistance, positive=True),
+            num(m, "motor", "inductance_uh", b.inductance, 1e-6, positive=True),
+            num(m, "motor", "no_load_current_a", b.no_load_current, nonneg=True),
+        )
+        p = _section(data, "propeller", source)
+        b = base.propeller
+        prop = PropellerParams(
+            num(p, "propeller", "diameter_in", b.diameter, INCH, positive=True),
+            num(p, "propeller", "k_t", b.k_t, positive=True),
+            num(p, "propeller", "k_q", b.k_q, positive=True),
+            num(p, "propeller", "solidity", b.solidity, positive=True, hi=1.0),
+            num(p, "propeller", "lift_slope_per_rad", b.lift_slope, positive=True, hi=2.0 * math.pi),
+        )
+        e = _section(data, "esc", source)
+        esc = EscParams(num(e, "esc", "idle_duty", base.esc.idle_duty, lo=0.0, hi=0.3))
+        bt = _section(data, "battery", source)
+        b = base.battery
+        cells = bt.get("cells", b.cells)
+        if isinstance(cells, float) and cells.is_integer():
+            cells = int(cells)
+        if isinstance(cells, bool) or not isinstance(cells, int) or cells < 1:
+            raise config_error(source, _P + "battery.cells", cells, "an integer >= 1")
+        curve = bt.get("ocv_curve", b.ocv_curve)
+        battery = BatteryParams(
+            cells,
+            num(bt, "battery", "capacity_mah", b.capacity, MAH, positive=True),
+            num(bt, "battery", "internal_resistance_ohm", b.internal_resistance, nonneg=True, hi=10.0),
+            tuple(tuple(pair) if isinstance(pair, (list, tuple)) else pair for pair in curve)
+            if isinstance(curve, (list, tuple)) else curve,
+        )
+        d = _section(data, "drag", source)
+        cda = vector(d["cda_m2"], 3, source, _P + "drag.cda_m2") if "cda_m2" in d else base.drag.cda_B
+        drag = DragParams(cda)
+    except RacemjError as exc:
+        msg = str(exc)
+        if source is not None and not msg.startswith(f"{source}:"):
+            raise RacemjError(f"{source}: {msg}") from None
+        raise
+    return PropulsionParams(motor, prop, esc, battery, drag)
+
+
+def propulsion_to_dict(p: PropulsionParams) -> dict:
+    """The YAML ``propulsion:`` mapping (units in key names) for ``p``; inverse of :func:`propulsion_from_dict`."""
+    return {
+        "motor": {
+            "kv_rpm_per_v": p.motor.kv_rpm_per_v,
+            "resistance_ohm": p.motor.resistance,
+            "inductance_uh": p.motor.inductance * 1e6,
+            "no_load_current_a": p.motor.no_load_current,
+        },
+        "propeller": {
+            "diameter_in": p.propeller.diameter / INCH,
+            "k_t": p.propeller.k_t,
+            "k_q": p.propeller.k_q,
+            "solidity": p.propeller.solidity,
+            "lift_slope_per_rad": p.propeller.lift_slope,
+        },
+        "esc": {"idle_duty": p.esc.idle_duty},
+        "battery": {
+            "cells": p.battery.cells,
+            "capacity_mah": p.battery.capacity / MAH,
+            "internal_resistance_ohm": p.battery.internal_resistance,
+            "ocv_curve": [[s, v] for s, v in p.battery.ocv_curve],
+        },
+        "drag": {"cda_m2": list(p.drag.cda_B)},
+    }
