@@ -1,0 +1,8 @@
+# HS210: hybrid: stretched front, square rear, 210 mm motor-to-motor (seed paper Tables 15-17 / SPEC section 2).
+# Only the airframe's defining block; frame, motors and components take racemj's defaults.
+name: HS210
+shape: HS
+wheelbase_front_mm: 210
+wheelbase_rear_mm: 210
+alpha_deg: 79
+beta_deg: 90

@@ -1,0 +1,8 @@
+# NSY230: non-symmetric stretched-X, 230 mm motor-to-motor (seed paper Tables 15-17 / SPEC section 2).
+# Only the airframe's defining block; frame, motors and components take racemj's defaults.
+name: NSY230
+shape: NSY
+wheelbase_front_mm: 230
+wheelbase_rear_mm: 230
+alpha_deg: 68
+beta_deg: 68
