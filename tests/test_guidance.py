@@ -197,7 +197,7 @@ def test_pilot_from_dict_converts_units_and_keeps_defaults():
     ({"top_speed": 10}, "top_speed", "unknown key"),
     ({"top_speed_m_s": -1}, "top_speed_m_s", "> 0"),
     ({"min_turn_speed_m_s": 20, "top_speed_m_s": 10}, "min_turn_speed_m_s", "at most top_speed"),
-    ({"max_tilt_deg": 35, "brake_decel_m_s2": 6, "lateral_accel_limit_m_s2": 8}, "lateral_accel_limit_m_s2",
+    ({"max_tilt_deg": 35, "accel_m_s2": 5, "brake_decel_m_s2": 6, "lateral_accel_limit_m_s2": 8}, "lateral_accel_limit_m_s2",
      "g*tan"),  # g·tan 35° = 6.87 m/s²
     ({"max_tilt_deg": 90}, "max_tilt_deg", "below 89"),
 ])

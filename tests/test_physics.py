@@ -72,9 +72,9 @@ def test_defaults_are_the_documented_hardware():
     assert PROP.diameter <= 5.0 * INCH + 1e-12
     assert PROP.diameter < 0.1286
     assert 1.4e-6 <= PROP.k_t <= 1.5e-6 and PROP.k_q == pytest.approx(1.5e-8, rel=0.05)
-    # 4S: 16.8 V full; 1500 mAh
+    # 4S: 16.8 V full; 1800 mAh (the airframe default pack)
     assert BAT.full_voltage == pytest.approx(16.8, abs=1e-12)
-    assert BAT.capacity == pytest.approx(1500 * MAH)
+    assert BAT.capacity == pytest.approx(1800 * MAH)
     assert 0.020 <= BAT.internal_resistance <= 0.040
     assert 0.0 <= ESC.idle_duty <= 0.3
 
@@ -522,8 +522,8 @@ def test_battery_ocv_and_terminal_voltage():
     # the paper's nominal 14.5–16.11 V band lies inside the pack's range
     assert v[0] < 14.5 and v[-1] > 16.11
     assert battery_terminal_voltage(0.5, 40.0, soc_t, volt_t, n, 0.03) == pytest.approx(4 * 3.84 - 1.2)
-    # 1500 mAh drawn at 15 A for 6 min empties it
-    assert soc_after(1.0, 15.0, 360.0, BAT.capacity) == pytest.approx(0.0, abs=1e-12)
+    # 1800 mAh drawn at 18 A for 6 min empties it
+    assert soc_after(1.0, 18.0, 360.0, BAT.capacity) == pytest.approx(0.0, abs=1e-12)
 
 
 def test_powertrain_step_closes_the_battery_loop():

@@ -7,11 +7,12 @@
 # clipped to [min_turn_speed_m_s, top_speed_m_s].
 
 switch_radius_m: 0.25            # eq 8 (the paper: 0.25 m)
-top_speed_m_s: 15.0              # on straights; 5-inch racers reach 20-40 m/s, our straights are <= 50 m
-accel_m_s2: 6.0                  # throttle-up rate of the speed command
-brake_decel_m_s2: 8.0            # planned braking before a turn
-lateral_accel_limit_m_s2: 8.0    # accepted in turns (about 39 deg of bank)
+top_speed_m_s: 30.0              # on straights; 5-inch racers reach 20-40 m/s, our straights are <= 50 m
+accel_m_s2: 10.0                 # throttle-up rate of the speed command
+brake_decel_m_s2: 10.0           # planned braking before a turn
+lateral_accel_limit_m_s2: 6.0    # accepted in turns (about 31 deg of bank)
 turn_excursion_m: 1.0            # accepted swing-wide past a waypoint
 min_turn_speed_m_s: 2.0
 yaw_rate_limit_deg_s: 360.0      # nose (yaw reference) slew limit
 max_tilt_deg: 55.0               # the paper's Table 7 tilt at top speed
+velocity_gain_per_s: 6.0         # acceleration command per m/s of velocity error

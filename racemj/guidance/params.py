@@ -23,8 +23,8 @@ DEFAULT_PILOT_FILE = Path(__file__).resolve().parent / "default_pilot.yaml"
 
 # Slots of PilotParams.as_array(), in field order.
 (P_SWITCH_RADIUS, P_TOP_SPEED, P_ACCEL, P_BRAKE_DECEL, P_LATERAL_ACCEL_LIMIT, P_TURN_EXCURSION,
- P_MIN_TURN_SPEED, P_YAW_RATE_LIMIT, P_MAX_TILT) = range(9)
-P_SIZE = 9
+ P_MIN_TURN_SPEED, P_YAW_RATE_LIMIT, P_MAX_TILT, P_VELOCITY_GAIN) = range(10)
+P_SIZE = 10
 
 
 @dataclass(frozen=True)
@@ -43,6 +43,8 @@ class PilotParams:
         min_turn_speed: slowest turn-entry speed, m/s.
         yaw_rate_limit: slew limit of the yaw (nose) reference, rad/s.
         max_tilt: largest tilt the pilot's rates allow, rad (the controller enforces it).
+        velocity_gain: how hard the pilot corrects a velocity error, 1/s: the commanded
+            acceleration is ``velocity_gain · (v_cmd − v)`` (before the tilt limit).
     """
 
     switch_radius: float
@@ -54,6 +56,7 @@ class PilotParams:
     min_turn_speed: float
     yaw_rate_limit: float
     max_tilt: float
+    velocity_gain: float
 
     def __post_init__(self) -> None:
         validate_pilot({f.name: getattr(self, f.name) for f in fields(self)}, None)
@@ -74,6 +77,7 @@ _YAML_KEYS = {
     "min_turn_speed_m_s": ("min_turn_speed", 1.0),
     "yaw_rate_limit_deg_s": ("yaw_rate_limit", DEG),
     "max_tilt_deg": ("max_tilt", DEG),
+    "velocity_gain_per_s": ("velocity_gain", 1.0),
 }
 _KEY_OF_FIELD = {f: k for k, (f, _) in _YAML_KEYS.items()}
 

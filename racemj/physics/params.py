@@ -20,7 +20,7 @@ YAML section ``propulsion:`` (every key optional; units in the key names, conver
       motor: {kv_rpm_per_v: 2550, resistance_ohm: 0.112, inductance_uh: 15, no_load_current_a: 1.9}
       propeller: {diameter_in: 5.0, k_t: 1.40e-6, k_q: 1.54e-8, solidity: 0.12, lift_slope_per_rad: 4.0}
       esc: {idle_duty: 0.057}
-      battery: {cells: 4, capacity_mah: 1500, internal_resistance_ohm: 0.030,
+      battery: {cells: 4, capacity_mah: 1800, internal_resistance_ohm: 0.030,
                 ocv_curve: [[0.0, 3.27], ..., [1.0, 4.20]]}   # per cell: [state of charge, volts]
       drag: {cda_m2: [0.0098, 0.0110, 0.0160]}
 """
@@ -296,7 +296,8 @@ class BatteryParams:
 
 DEFAULT_BATTERY = BatteryParams(
     cells=4,                    # SPEC §3: 4S default, 16.8 V full
-    capacity=1500.0 * MAH,      # 4S 1500 mAh, the common 5-inch race pack (171–189 g, racer-5in.md)
+    capacity=1800.0 * MAH,      # 4S 1800 mAh: the pack whose 212 g the airframe's default battery component
+                                # carries (racemj.airframe.spec.default_components), 0.118 g/mAh as racer-5in.md
     internal_resistance=0.030,  # ~7.5 mΩ/cell as chargers report for fresh 100C packs, plus XT60 and leads;
                                 # the bench supply itself showed ~46 mΩ (15.74 → 14.53 V over 8 → 34 A)
     ocv_curve=LIPO_OCV_CURVE,

@@ -23,8 +23,9 @@ from numba import njit
 from ..control.allocation import mix
 from ..control.attitude import attitude_error_rates, quat_to_rotmat, quat_to_rpy, thrust_vector_to_attitude
 from ..control.gains import ALT, ATT_ROLL, POS_X, POS_Y, RATE_PITCH, RATE_ROLL, RATE_YAW
-from ..control.pid import KD, pid_reset, pid_step
+from ..control.pid import pid_reset, pid_step
 from ..conventions import GRAVITY
+from ..guidance.params import P_VELOCITY_GAIN
 from ..guidance.pilot import EVENT_GATE, EVENT_MISS, EVENT_REACHED, OUT_SPEED, OUT_VX, OUT_VY, OUT_Z_REF, \
     OUT_PSI_REF, pilot_update
 from ..physics.battery import battery_ocv, soc_after
@@ -195,9 +196,9 @@ def controller_tick(k, P, S, C, mode, qpos, qvel, gains, pid, mixer, pilot_p, pi
             ax = pid_step(gains[POS_X], pid[POS_X], C[0], x, dt_pos)
             ay = pid_step(gains[POS_Y], pid[POS_Y], C[1], y, dt_pos)
         else:
-            # velocity tracking with the position loop's own damping gain: a = K_d (v_cmd − v)
-            ax = gains[POS_X, KD] * (vx_cmd - qvel[0])
-            ay = gains[POS_Y, KD] * (vy_cmd - qvel[1])
+            # velocity tracking: a = k_v (v_cmd − v), the pilot's (or the velocity mode's) gain
+            ax = pilot_p[P_VELOCITY_GAIN] * (vx_cmd - qvel[0])
+            ay = pilot_p[P_VELOCITY_GAIN] * (vy_cmd - qvel[1])
         S[S_ACC_DES] = ax
         S[S_ACC_DES + 1] = ay
         S[S_ATT_REF + 2] = yaw_ref
@@ -266,7 +267,7 @@ def _record_metrics(P, S, qpos, qvel, seg, hover_v, hover_t, mode) -> None:
     for j in range(4):
         S[S_PEAK_CURRENT] = max(S[S_PEAK_CURRENT], S[S_CURRENT_MEAN + j])
     S[S_SAT_STEPS] += S[S_SATURATED]
-    if mode == MODE_PILOT:
+    if mode == MODE_PILOT and S[S_PASSED] >= 1.0:  # legs are timed from the start gate (waypoint 1) on
         row = int(S[S_TARGET])  # the leg flown now ends at the target waypoint
         for j in range(4):
             effort = S[S_VMOTOR + j] - hover_v[j]

@@ -1,0 +1,218 @@
+"""Fly a track: an episode from the start pose to lap completion, with an explicit exit status.
+
+The race clock starts at the start pose (hovering). The lap is timed gate to gate, as a timing
+gate would: from the first pass of waypoint 1 (the start gate) to the next pass of waypoint 1
+after all the others; the split of leg k → k+1 is the time between the passes of k and k+1, so
+the splits of a lap add up to its lap time.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from ..control.gains import CascadeGains
+from ..conventions import MAH
+from ..guidance.params import PilotParams
+from ..tracks.track import Track
+from ..vehicle import Vehicle
+from .layout import *  # noqa: F403
+from .simulator import Simulator
+
+
+class ExitStatus(enum.IntEnum):
+    """Why an episode ended."""
+
+    RUNNING = RUNNING
+    COMPLETED = COMPLETED
+    TIMEOUT = TIMEOUT
+    CRASH_GROUND = CRASH_GROUND
+    CRASH_POLE = CRASH_POLE
+    CRASH_TILT = CRASH_TILT
+    CRASH_RATE = CRASH_RATE
+    NUMERICAL = NUMERICAL
+
+
+class Observer(Protocol):
+    """Hooks the runner calls between compiled chunks (never inside the step)."""
+
+    def on_reset(self, sim: Simulator) -> None: ...
+    def on_chunk(self, sim: Simulator, trace: np.ndarray) -> None: ...
+    def on_end(self, sim: Simulator, result: EpisodeResult) -> None: ...
+
+
+@dataclass(frozen=True)
+class SegmentResult:
+    """One leg ``from_wp → to_wp`` (1-based waypoint numbers): effort (V) and thrust deviation (N) extremes."""
+
+    from_wp: int
+    to_wp: int
+    split_s: float
+    effort_v_min: float
+    effort_v_max: float
+    thrust_dev_n_max: tuple[float, float, float, float]
+    thrust_dev_n_min: tuple[float, float, float, float]
+
+    def as_dict(self) -> dict:
+        return {"from": self.from_wp, "to": self.to_wp, "split_s": self.split_s, "effort_v_min": self.effort_v_min,
+                "effort_v_max": self.effort_v_max, "thrust_dev_n_max": list(self.thrust_dev_n_max),
+                "thrust_dev_n_min": list(self.thrust_dev_n_min)}
+
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    """The results of one run (SPEC §7); all numbers SI unless the name says otherwise."""
+
+    airframe: str
+    track: str
+    laps: int
+    status: ExitStatus
+    sim_time_s: float
+    lap_time_s: float
+    lap_times_s: tuple[float, ...]
+    splits_s: tuple[float, ...]
+    pass_times_s: tuple[float, ...]
+    segments: tuple[SegmentResult, ...]
+    max_speed_m_s: float
+    mean_speed_m_s: float
+    max_tilt_deg: float
+    max_rate_deg_s: float
+    energy_wh: float
+    charge_mah: float
+    min_battery_v: float
+    peak_current_a: float
+    saturation_time_s: float
+    vortex_ring_time_s: float
+    gate_misses: int
+    hover_thrust_n: tuple[float, ...]
+    hover_voltage_v: tuple[float, ...]
+    extra: dict = field(default_factory=dict)
+
+    def as_dict(self) -> dict:
+        """The ``summary.json`` / ``--json`` view."""
+        out = {
+            "airframe": self.airframe, "track": self.track, "laps": self.laps, "status": self.status.name.lower(),
+            "sim_time_s": self.sim_time_s, "lap_time_s": self.lap_time_s, "lap_times_s": list(self.lap_times_s),
+            "splits_s": list(self.splits_s), "pass_times_s": list(self.pass_times_s),
+            "max_speed_m_s": self.max_speed_m_s, "mean_speed_m_s": self.mean_speed_m_s,
+            "max_tilt_deg": self.max_tilt_deg, "max_rate_deg_s": self.max_rate_deg_s, "energy_wh": self.energy_wh,
+            "charge_mah": self.charge_mah, "min_battery_v": self.min_battery_v, "peak_current_a": self.peak_current_a,
+            "saturation_time_s": self.saturation_time_s, "vortex_ring_time_s": self.vortex_ring_time_s,
+            "gate_misses": self.gate_misses, "hover_thrust_n": list(self.hover_thrust_n),
+            "hover_voltage_v": list(self.hover_voltage_v),
+            "segments": [s.as_dict() for s in self.segments],
+        }
+        out.update(self.extra)
+        return _json_safe(out)
+
+
+def _json_safe(obj):
+    if isinstance(obj, dict):
+        return {k: _json_safe(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_json_safe(v) for v in obj]
+    if isinstance(obj, (float, np.floating)):
+        return None if not math.isfinite(float(obj)) else float(obj)
+    if isinstance(obj, np.integer):
+        return int(obj)
+    return obj
+
+
+@dataclass
+class Episode:
+    """A finished run: its result and its trace (columns of :data:`TRACE_COLUMNS`, rows at ``trace_hz``)."""
+
+    result: EpisodeResult
+    trace: np.ndarray
+    columns: tuple[str, ...] = tuple(TRACE_COLUMNS)
+
+    def column(self, name: str) -> np.ndarray:
+        return self.trace[:, T_COL[name]]
+
+
+def default_timeout(track: Track) -> float:
+    """Generous time limit for a run, s: 20 s plus the laps at a slow 3 m/s."""
+    return 20.0 + track.laps * track.length / 3.0
+
+
+def fly(vehicle: Vehicle, track: Track, *, gains: CascadeGains | None = None, pilot: PilotParams | None = None,
+        timeout_s: float | None = None, trace_hz: float = 100.0, chunk_s: float = 0.5,
+        observers: tuple[Observer, ...] = (), sim: Simulator | None = None) -> Episode:
+    """Fly ``track.laps`` laps of ``track`` with the FPV pilot and return the episode.
+
+    Args:
+        vehicle: the drone.
+        track: the track (with the number of laps to fly).
+        gains: controller gains (default: tuned gains of the model).
+        pilot: pilot parameters (default: :func:`racemj.guidance.params.default_pilot`).
+        timeout_s: simulated-time limit, s (default :func:`default_timeout`).
+        trace_hz: trace sample rate, Hz; must divide the physics rate.
+        chunk_s: simulated time per compiled chunk between observer calls, s.
+        observers: :class:`Observer` hooks (logging, rerun, rendering).
+        sim: an existing simulator for this vehicle and track (reused to save set-up time).
+    """
+    sim = sim or Simulator(vehicle, gains=gains, track=track, pilot=pilot)
+    every = round(1.0 / (trace_hz * sim.dt))
+    if every < 1 or abs(every * trace_hz * sim.dt - 1.0) > 1e-9:
+        from ..errors import config_error
+
+        raise config_error("--trace-hz", "trace_hz", trace_hz, f"a rate that divides the physics rate {1 / sim.dt:g} Hz")
+    start = np.array(track.start_position_W, dtype=float)
+    start[2] = max(start[2], 0.5)  # the run starts hovering; a start on the ground is lifted to 0.5 m
+    sim.reset(start, track.start_yaw)
+    sim.set_command(MODE_PILOT)
+    timeout = timeout_s if timeout_s is not None else default_timeout(track)
+    sim.P[P_TIMEOUT_STEPS] = round(timeout / sim.dt)
+    sim.P[P_PASSES] = track.laps * len(track.waypoints_W) + 1
+    for obs in observers:
+        obs.on_reset(sim)
+    chunk = max(every, round(chunk_s / sim.dt) // every * every)
+    traces = []
+    status = RUNNING
+    while status == RUNNING:
+        status = sim.step(chunk, trace_every=every)
+        traces.append(sim.trace.copy())
+        for obs in observers:
+            obs.on_chunk(sim, traces[-1])
+    trace = np.concatenate(traces) if traces else np.zeros((0, T_SIZE))
+    result = summarize(sim, track, ExitStatus(status))
+    for obs in observers:
+        obs.on_end(sim, result)
+    return Episode(result=result, trace=trace)
+
+
+def summarize(sim: Simulator, track: Track, status: ExitStatus) -> EpisodeResult:
+    """Turn the simulator's accumulated metrics into an :class:`EpisodeResult`."""
+    S = sim.S
+    n = len(track.waypoints_W)
+    passes = sim.splits[: int(min(S[S_PASSED], len(sim.splits)))]
+    laps_done = max(0, (len(passes) - 1) // n)
+    lap_times = tuple(float(passes[(lap + 1) * n] - passes[lap * n]) for lap in range(laps_done))
+    splits = tuple(float(x) for x in np.diff(passes))
+    segments = []
+    for k in range(n):
+        # leg k → k+1 (1-based) ends at waypoint k+1, stored in the row of target index k (0-based) ... see kernel
+        row = (k + 1) % n
+        seg = sim.seg[row]
+        split = splits[k] if k < len(splits) else math.nan
+        segments.append(SegmentResult(
+            from_wp=k + 1, to_wp=(k + 1) % n + 1, split_s=split,
+            effort_v_min=float(seg[SEG_EFFORT_MIN]), effort_v_max=float(seg[SEG_EFFORT_MAX]),
+            thrust_dev_n_max=tuple(float(x) for x in seg[SEG_THRUST_MAX:SEG_THRUST_MAX + 4]),
+            thrust_dev_n_min=tuple(float(x) for x in seg[SEG_THRUST_MIN:SEG_THRUST_MIN + 4])))
+    steps = max(S[S_STEP], 1.0)
+    return EpisodeResult(
+        airframe=sim.vehicle.name, track=track.name, laps=track.laps, status=status, sim_time_s=float(S[S_STEP] * sim.dt),
+        lap_time_s=float(sum(lap_times)) / max(len(lap_times), 1) if status == ExitStatus.COMPLETED else math.nan,
+        lap_times_s=lap_times, splits_s=splits, pass_times_s=tuple(float(x) for x in passes),
+        segments=tuple(segments), max_speed_m_s=float(S[S_MAX_SPEED]), mean_speed_m_s=float(S[S_SPEED_SUM] / steps),
+        max_tilt_deg=math.degrees(S[S_MAX_TILT]), max_rate_deg_s=math.degrees(S[S_MAX_RATE]),
+        energy_wh=float(S[S_ENERGY] / 3600.0), charge_mah=float(S[S_CHARGE] / MAH), min_battery_v=float(S[S_MIN_VBATT]),
+        peak_current_a=float(S[S_PEAK_CURRENT]), saturation_time_s=float(S[S_SAT_STEPS] * sim.dt),
+        vortex_ring_time_s=float(S[S_VRS_STEPS] * sim.dt / 4.0), gate_misses=int(S[S_MISSES]),
+        hover_thrust_n=tuple(float(x) for x in sim.hover_thrust), hover_voltage_v=tuple(float(x) for x in sim.hover_voltage),
+    )
