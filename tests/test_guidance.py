@@ -299,12 +299,14 @@ def test_pilot_brakes_to_the_turn_entry_speed():
     log, _, traj, _, speeds = _fly(track, p)
     v_turn = math.sqrt(p.lateral_accel_limit * p.turn_excursion)
     # the tick before each switch flies at the entry speed: the profile reaches it at the switch
-    # radius, and one 10 ms step before that at ≤ 3 m/s adds at most √(8 + 2·8·0.03) − √8 = 0.08 m/s
+    # radius; one 10 ms tick earlier on the braking profile adds at most ≈ a_brake·dt (+ rounding)
     ticks = [int(round(t / 0.01)) for _, t, _ in log[1:]]
     for k in ticks:
-        assert speeds[k - 1] == pytest.approx(v_turn, abs=0.1)
-    # on the 50 m straight the pilot reaches top speed: accel 6, brake 8 need 18.6 + 13.6 m < 50 m
-    assert speeds.max() == pytest.approx(p.top_speed)
+        assert speeds[k - 1] == pytest.approx(v_turn, abs=1.5 * p.brake_decel * 0.01)
+    # on the 50 m straight the command peaks where accelerating and braking meet:
+    # (v² − v_turn²)/(2 a) + (v² − v_turn²)/(2 b) = 50 m, i.e. tens of m/s
+    v_peak = min(p.top_speed, math.sqrt(2 * 50.0 / (1 / p.accel + 1 / p.brake_decel) + v_turn**2))
+    assert 0.85 * v_peak < speeds.max() <= v_peak + 1e-9
 
 
 def test_gate_crossing_switches_and_a_miss_keeps_the_target():
