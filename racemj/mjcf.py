@@ -100,7 +100,6 @@ def build_spec(airframe: AirframeSpec, masses: AssemblyMass, hover: HoverKey | N
     """
     spec = mujoco.MjSpec()
     spec.modelname = airframe.name
-    spec.comment = HEADER.format(name=airframe.name)
     spec.compiler.degree = False
     spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
     spec.compiler.autolimits = True

@@ -142,11 +142,27 @@ def propulsion_step(P, spin, r_rotor_B, qpos, qvel, xfrc, ctrl, S, soc_tab, volt
 
 
 @njit(cache=True)
-def _thrusts_to_throttles(P, S) -> None:
-    """Throttle per motor from its thrust command through the steady motor model at today's V_batt."""
+def thrust_effectiveness(P, S, qvel, j) -> float:
+    """Thrust of rotor ``j`` in the last step over its static thrust ``k_T Ω²`` at the same speed, –.
+
+    Axial inflow in fast forward flight costs thrust at a given speed (1 in hover); the
+    thrust → throttle inversion divides by it so the commanded thrust is what the rotor delivers.
+    """
+    omega = qvel[6 + j]
+    if omega < 100.0:
+        return 1.0
+    eff = S[S_THRUST + j] / (P[P_KT] * omega * omega)
+    return min(max(eff, 0.2), 2.0)
+
+
+@njit(cache=True)
+def _thrusts_to_throttles(P, S, qvel) -> None:
+    """Throttle per motor from its thrust command: rotor speed through the present inflow
+    effectiveness, then the steady motor model at today's battery voltage."""
     vbatt = max(S[S_VBATT], 1e-3)
     for j in range(4):
-        u = throttle_for_voltage(steady_voltage(S[S_TCMD + j], P), vbatt, P[P_IDLE])
+        static = S[S_TCMD + j] / thrust_effectiveness(P, S, qvel, j)
+        u = throttle_for_voltage(steady_voltage(static, P), vbatt, P[P_IDLE])
         S[S_THROTTLE + j] = min(max(u, 0.0), 1.0)
 
 
@@ -237,13 +253,16 @@ def controller_tick(k, P, S, C, mode, qpos, qvel, gains, pid, mixer, pilot_p, pi
         wrench[2] = S[S_TAU + 1]
         wrench[3] = S[S_TAU + 2]
         vbatt = max(S[S_VBATT], 1e-3)
+        eff = 1.0
+        for j in range(4):
+            eff = min(eff, thrust_effectiveness(P, S, qvel, j))
         w_max = steady_speed(vbatt, P)
-        t_max = P[P_KT] * w_max * w_max
+        t_max = P[P_KT] * eff * w_max * w_max
         w_min = steady_speed(P[P_IDLE] * vbatt, P)
-        t_min = P[P_KT] * w_min * w_min
+        t_min = P[P_KT] * eff * w_min * w_min
         saturated = mix(wrench, mixer, t_min, t_max, S[S_TCMD:S_TCMD + 4])
         S[S_SATURATED] = 1.0 if saturated else 0.0
-        _thrusts_to_throttles(P, S)
+        _thrusts_to_throttles(P, S, qvel)
 
 
 @njit(cache=True)
