@@ -1,0 +1,578 @@
+"""Sweeps (SPEC §8): expand airframes × tracks × gain sets × seeds into runs and fly them in parallel.
+
+Each run is named by its configuration (:attr:`RunSpec.run_id`) and stored under
+``out_dir/runs/<run_id>/`` as ``summary.json`` + ``trace.parquet``, written atomically by
+:func:`racemj.results.save_episode` (trace first, summary last, so a summary implies a whole
+trace). A sweep started again skips every run whose valid summary exists; a corrupt or foreign
+summary is reported and recomputed. A run that raises is recorded with status ``error`` (and
+retried on the next sweep); a run that ends otherwise than ``completed`` (crash, timeout,
+numerical failure) is a result like any other and is kept. Ctrl-C stops the sweep: finished
+runs stay on disk, the combined table is written for them, and ``KeyboardInterrupt`` goes on up.
+
+Workers never write: they return the episode, the driver stores it. So the local process
+pool and Ray tasks share one writer, Ray workers need no shared file system, and at most one
+trace per finished-but-unwritten run is held in memory.
+
+Seeds: the simulation is deterministic, so a seed only moves the start position. Seed 0 is the
+track's nominal start; seed k ≥ 1 adds an offset drawn uniformly from ±0.1 m per axis by
+``numpy.random.default_rng(k)`` (:func:`start_offset`).
+"""
+
+from __future__ import annotations
+
+import csv
+import functools
+import hashlib
+import io
+import json
+import math
+import os
+import re
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Callable, Iterable, Sequence
+
+import numpy as np
+
+from ..airframe.spec import seed_airframe_names
+from ..errors import RacemjError
+from ..sim.runner import Episode, ExitStatus, fly
+from ..tracks import load_track, track_names
+
+START_OFFSET_M = 0.1  # half-width of the seeded start perturbation, m per axis
+STATUSES = tuple(s.name.lower() for s in ExitStatus if s != ExitStatus.RUNNING) + ("error",)
+
+# Columns of results.csv / results.parquet (one row per run), with their Arrow types.
+TABLE_COLUMNS: dict[str, str] = {
+    "run_id": "string", "airframe": "string", "shape": "string", "wheelbase_front_mm": "float64",
+    "wheelbase_rear_mm": "float64", "mass_g": "float64", "track": "string", "laps": "int64", "gains": "string",
+    "seed": "int64", "status": "string", "error": "string", "lap_time_s": "float64", "sim_time_s": "float64",
+    "max_speed_m_s": "float64", "mean_speed_m_s": "float64", "max_tilt_deg": "float64", "max_rate_deg_s": "float64",
+    "energy_wh": "float64", "charge_mah": "float64", "min_battery_v": "float64", "peak_current_a": "float64",
+    "saturation_time_s": "float64", "gate_misses": "int64", "effort_v_max": "float64", "effort_v_min": "float64",
+    "thrust_dev_n_max": "float64", "thrust_dev_n_min": "float64", "hover_thrust_n": "float64",
+    "peak_thrust_n": "float64", "splits_s": "string",
+}
+
+
+# ---- runs --------------------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One run of a sweep. Shipped airframes/tracks are referenced by name, user files by path.
+
+    Attributes:
+        airframe: seed airframe name or YAML path.
+        airframe_label: seed name, or ``<file stem>-<content hash>``.
+        airframe_hash: hash of the airframe file's bytes.
+        track, track_label, track_hash: the same for the track.
+        laps: laps to fly, ≥ 1.
+        gains: gains YAML path, or ``""`` for the model's tuned gains.
+        gains_hash: hash of the gains file's bytes (``""`` without one).
+        seed: start perturbation seed (0 = nominal start; see :func:`start_offset`).
+    """
+
+    airframe: str
+    airframe_label: str
+    airframe_hash: str
+    track: str
+    track_label: str
+    track_hash: str
+    laps: int = 1
+    gains: str = ""
+    gains_hash: str = ""
+    seed: int = 0
+
+    @property
+    def run_id(self) -> str:
+        """Readable, filesystem-safe and stable: ``SY250__square__l1__s0[__g<gains>]__<config hash>``.
+
+        The trailing hash covers the contents of the airframe, track and gains files, so an edited
+        file gets a new id (and is flown again) instead of reusing a stale result.
+        """
+        config = json.dumps([self.airframe_label, self.airframe_hash, self.track_label, self.track_hash, self.laps,
+                             self.gains_hash, self.seed])
+        parts = [self.airframe_label, self.track_label, f"l{self.laps}", f"s{self.seed}"]
+        if self.gains_hash:
+            parts.append(f"g{self.gains_hash[:6]}")
+        parts.append(_digest(config.encode())[:8])
+        return "__".join(_safe(p) for p in parts)
+
+    def meta(self) -> dict:
+        """The ``run`` section of the summary."""
+        return {"run_id": self.run_id, "airframe": self.airframe_label, "airframe_source": self.airframe,
+                "track": self.track_label, "track_source": self.track, "laps": self.laps,
+                "gains": Path(self.gains).name if self.gains else "", "seed": self.seed,
+                "start_offset_m": start_offset(self.seed).tolist()}
+
+
+def _digest(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()[:12]
+
+
+def _safe(text: str) -> str:
+    """Only ``[A-Za-z0-9.-]``, no leading dot: a run folder name cannot escape ``runs/``."""
+    return re.sub(r"[^A-Za-z0-9.-]", "-", text).lstrip(".") or "x"
+
+
+def _file_hash(path: Path, flag: str) -> str:
+    try:
+        return _digest(Path(path).read_bytes())
+    except OSError as exc:
+        raise RacemjError(f"{flag} = {str(path)!r}: cannot read ({exc.strerror})") from None
+
+
+def start_offset(seed: int) -> np.ndarray:
+    """Start-position offset of ``seed``, m, shape (3,): zero for seed 0, else U(±0.1 m) per axis."""
+    if seed == 0:
+        return np.zeros(3)
+    return np.random.default_rng(seed).uniform(-START_OFFSET_M, START_OFFSET_M, 3)
+
+
+def select_airframes(items: Iterable[str]) -> list[str]:
+    """``all`` → the 15 seed airframes; comma-separated names and YAML paths pass through."""
+    out: list[str] = []
+    for item in items:
+        for part in str(item).split(",") if not str(item).endswith((".yaml", ".yml")) else [str(item)]:
+            part = part.strip()
+            if part.lower() == "all":
+                out.extend(seed_airframe_names())
+            elif part:
+                out.append(part)
+    return out
+
+
+def select_tracks(items: Iterable[str]) -> list[str]:
+    """``all`` → the shipped tracks; comma-separated names and YAML paths pass through."""
+    out: list[str] = []
+    for item in items:
+        for part in str(item).split(","):
+            part = part.strip()
+            if part.lower() == "all":
+                out.extend(track_names())
+            elif part:
+                out.append(part)
+    return out
+
+
+def _positive_int(value, flag: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
+        raise RacemjError(f"{flag} = {value!r}: an integer ≥ 1")
+    return int(value)
+
+
+def expand_runs(airframes: Sequence[str], tracks: Sequence[str], laps: int = 1, gains_files: Sequence[str] = (),
+                seeds: int = 1) -> list[RunSpec]:
+    """All runs of a sweep, in the order airframe × track × gains × seed (duplicates dropped).
+
+    Args:
+        airframes: seed airframe names (case-insensitive), ``all``, comma lists, or YAML paths.
+        tracks: shipped track names, ``all``, comma lists, or YAML paths.
+        laps: laps per run, ≥ 1.
+        gains_files: gains YAML files; empty = each model's tuned gains.
+        seeds: number of seeds, 0 … seeds−1 (see :func:`start_offset`).
+
+    Raises:
+        RacemjError: unknown airframe or track (the known ones listed), unreadable or invalid gains
+            file, empty selection, laps or seeds not an integer ≥ 1.
+    """
+    from ..control.gains import load_gains
+    from ..vehicle import resolve_airframe
+
+    laps = _positive_int(laps, "--laps")
+    seeds = _positive_int(seeds, "--seeds")
+    names = select_airframes(airframes)
+    track_items = select_tracks(tracks)
+    if not names:
+        raise RacemjError(f"--airframes: empty selection; give 'all', names ({', '.join(seed_airframe_names())}) or files")
+    if not track_items:
+        raise RacemjError(f"--tracks: empty selection; give 'all' or names ({', '.join(track_names())})")
+    seeds_by_lower = {n.lower(): n for n in seed_airframe_names()}
+    frames = []
+    for name in names:
+        path = resolve_airframe(name)  # unknown → error listing the known airframes
+        h = _file_hash(path, "--airframes")
+        if name.lower() in seeds_by_lower:
+            frames.append((seeds_by_lower[name.lower()], seeds_by_lower[name.lower()], h))
+        else:
+            frames.append((str(path), f"{path.stem}-{h[:8]}", h))
+    shipped = set(track_names())
+    circuits = []
+    for item in track_items:
+        track = load_track(item)  # unknown → error listing the known tracks
+        h = _file_hash(track.source, "--tracks") if track.source else ""
+        circuits.append((item, item, h) if item in shipped else (str(item), f"{track.name}-{h[:8]}", h))
+    gain_sets = [("", "")]
+    if gains_files:
+        gain_sets = []
+        for g in gains_files:
+            load_gains(g)  # a bad gains file is a user error, not a failed run
+            gain_sets.append((str(g), _file_hash(Path(g), "--gains")))
+    runs, seen = [], set()
+    for a, a_label, a_hash in frames:
+        for t, t_label, t_hash in circuits:
+            for g, g_hash in gain_sets:
+                for seed in range(seeds):
+                    spec = RunSpec(a, a_label, a_hash, t, t_label, t_hash, laps, g, g_hash, seed)
+                    if spec.run_id not in seen:
+                        seen.add(spec.run_id)
+                        runs.append(spec)
+    return runs
+
+
+# ---- one run (in a worker) -----------------------------------------------------------------------------------------
+
+@functools.lru_cache(maxsize=64)
+def _vehicle(airframe: str):
+    from ..vehicle import load_vehicle
+
+    return load_vehicle(airframe)
+
+
+@functools.lru_cache(maxsize=16)
+def _track(track: str):
+    return load_track(track)
+
+
+@functools.lru_cache(maxsize=16)
+def _gains(path: str):
+    from ..control.gains import load_gains
+
+    return load_gains(path) if path else None
+
+
+def error_summary(spec: RunSpec, exc: BaseException) -> dict:
+    """The summary of a run that raised: status ``error`` and the message."""
+    return {"airframe": spec.airframe_label, "track": spec.track_label, "laps": spec.laps, "status": "error",
+            "error": f"{type(exc).__name__}: {exc}", "run": spec.meta()}
+
+
+def compute_run(spec: RunSpec) -> tuple[str, Episode | dict]:
+    """Fly one run; ``("ok", episode)`` (any exit status) or ``("error", summary)`` if it raised.
+
+    The episode's summary gains a ``run`` section: the configuration plus shape, wheelbases and mass.
+    """
+    from ..sim.simulator import Simulator
+
+    try:
+        vehicle = _vehicle(spec.airframe)
+        track = _track(spec.track).with_laps(spec.laps)
+        if spec.seed:
+            track = replace(track, start_position_W=track.start_position_W + start_offset(spec.seed))
+        gains = _gains(spec.gains)
+        sim = Simulator(vehicle, gains=gains, track=track)
+        episode = fly(vehicle, track, gains=gains, sim=sim)
+        af = vehicle.airframe
+        run = spec.meta() | {"shape": af.shape, "wheelbase_front_mm": af.wheelbase_front * 1e3,
+                             "wheelbase_rear_mm": af.wheelbase_rear * 1e3, "mass_g": sim.geometry.mass * 1e3}
+        result = replace(episode.result, extra={**episode.result.extra, "run": run})
+        return "ok", Episode(result=result, trace=episode.trace, columns=episode.columns)
+    except Exception as exc:  # a failed run is a result; KeyboardInterrupt goes on up
+        return "error", error_summary(spec, exc)
+
+
+def _worker_init() -> None:
+    # Ctrl-C is the driver's business: workers finish their run instead of dying mid-write.
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+# ---- storing and resuming ------------------------------------------------------------------------------------------
+
+def run_dir(out_dir: Path, spec: RunSpec) -> Path:
+    return Path(out_dir) / "runs" / spec.run_id
+
+
+def load_summary(out_dir: Path, spec: RunSpec) -> tuple[dict | None, str | None]:
+    """``(summary, None)`` for a valid finished run, ``(None, reason)`` for a corrupt one, ``(None, None)`` if absent.
+
+    Valid = parseable JSON naming this run, with a known exit status other than ``error``, and
+    (for a run that produced one) its trace on disk.
+    """
+    path = run_dir(out_dir, spec) / "summary.json"
+    if not path.exists():
+        return None, None
+    try:
+        summary = json.loads(path.read_text())
+    except (OSError, ValueError) as exc:
+        return None, f"{path}: unreadable ({exc})"
+    if not isinstance(summary, dict) or not isinstance(summary.get("run"), dict):
+        return None, f"{path}: not a run summary"
+    if summary["run"].get("run_id") != spec.run_id:
+        return None, f"{path}: belongs to run {summary['run'].get('run_id')!r}"
+    status = summary.get("status")
+    if status == "error":
+        return None, None  # a failed run is tried again, silently
+    if status not in STATUSES:
+        return None, f"{path}: status {status!r} is not one of {', '.join(STATUSES)}"
+    if not (path.parent / "trace.parquet").is_file():
+        return None, f"{path}: its trace.parquet is missing"
+    return summary, None
+
+
+def store(out_dir: Path, spec: RunSpec, outcome: tuple[str, Episode | dict]) -> dict:
+    """Write a run's outcome atomically into its folder; returns its summary."""
+    from ..results import save_episode, write_json
+
+    kind, payload = outcome
+    folder = run_dir(out_dir, spec)
+    if kind == "ok":
+        save_episode(payload, folder)
+        return payload.result.as_dict()
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "trace.parquet").unlink(missing_ok=True)
+    write_json(folder / "summary.json", payload)
+    return payload
+
+
+def _clean_stale(folder: Path) -> None:
+    """Remove temporary files a killed sweep left behind."""
+    if folder.is_dir():
+        for tmp in folder.glob(".*.tmp"):
+            tmp.unlink(missing_ok=True)
+
+
+# ---- the combined table --------------------------------------------------------------------------------------------
+
+def _num(x) -> float | None:
+    return None if x is None or (isinstance(x, float) and not math.isfinite(x)) else float(x)
+
+
+def summary_row(summary: dict) -> dict:
+    """One row of the combined table from a run summary (missing numbers are ``None``)."""
+    run = summary.get("run", {})
+    segs = summary.get("segments") or []
+    row = {k: None for k in TABLE_COLUMNS}
+
+    def ext(key, sub, fn):
+        vals = [v for s in segs for v in (s.get(key) if sub else [s.get(key)]) if v is not None]
+        return fn(vals) if vals else None
+
+    hover = summary.get("hover_thrust_n") or []
+    tmax = ext("thrust_dev_n_max", True, max)
+    row.update({
+        "run_id": run.get("run_id"), "airframe": run.get("airframe", summary.get("airframe")),
+        "shape": run.get("shape"), "wheelbase_front_mm": _num(run.get("wheelbase_front_mm")),
+        "wheelbase_rear_mm": _num(run.get("wheelbase_rear_mm")), "mass_g": _num(run.get("mass_g")),
+        "track": run.get("track", summary.get("track")), "laps": run.get("laps"), "gains": run.get("gains") or "",
+        "seed": run.get("seed"), "status": summary.get("status"), "error": summary.get("error") or "",
+        "effort_v_max": ext("effort_v_max", False, max), "effort_v_min": ext("effort_v_min", False, min),
+        "thrust_dev_n_max": tmax, "thrust_dev_n_min": ext("thrust_dev_n_min", True, min),
+        "hover_thrust_n": _num(max(hover)) if hover else None,
+        "peak_thrust_n": (max(hover) + tmax) if hover and tmax is not None else None,
+        "splits_s": ";".join(f"{s:.3f}" for s in summary.get("splits_s") or [] if s is not None),
+    })
+    for key in ("lap_time_s", "sim_time_s", "max_speed_m_s", "mean_speed_m_s", "max_tilt_deg", "max_rate_deg_s",
+                "energy_wh", "charge_mah", "min_battery_v", "peak_current_a", "saturation_time_s"):
+        row[key] = _num(summary.get(key))
+    row["gate_misses"] = summary.get("gate_misses")
+    return row
+
+
+def _atomic(path: Path, write: Callable[[str], None]) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_table(rows: list[dict], out_dir: Path) -> tuple[Path, Path]:
+    """Write ``results.csv`` and ``results.parquet`` (columns :data:`TABLE_COLUMNS`) atomically."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    out_dir = Path(out_dir)
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=list(TABLE_COLUMNS), lineterminator="\n")
+    writer.writeheader()
+    for row in rows:
+        writer.writerow({k: ("" if v is None else repr(v) if isinstance(v, float) else v) for k, v in row.items()})
+    csv_path, pq_path = out_dir / "results.csv", out_dir / "results.parquet"
+    _atomic(csv_path, lambda tmp: Path(tmp).write_text(buf.getvalue()))
+    schema = pa.schema([(k, getattr(pa, t)()) for k, t in TABLE_COLUMNS.items()])
+    table = pa.table({k: [r[k] for r in rows] for k in TABLE_COLUMNS}, schema=schema)
+    _atomic(pq_path, lambda tmp: pq.write_table(table, tmp))
+    return csv_path, pq_path
+
+
+def read_table(out_dir: Path) -> list[dict]:
+    """The combined table of a sweep folder as a list of rows (from ``results.parquet``)."""
+    import pyarrow.parquet as pq
+
+    path = Path(out_dir) / "results.parquet"
+    if not path.is_file():
+        raise RacemjError(f"{Path(out_dir)}: no results.parquet (run `racemj sweep --out {out_dir}` first)")
+    return pq.read_table(path).to_pylist()
+
+
+# ---- the sweep -----------------------------------------------------------------------------------------------------
+
+@dataclass
+class SweepResult:
+    """What a sweep did: the table rows (spec order), counts, failures and warnings."""
+
+    out_dir: Path
+    rows: list[dict]
+    computed: int
+    skipped: int
+    failed: list[dict] = field(default_factory=list)  # {run_id, status, error} of non-completed runs
+    warnings: list[str] = field(default_factory=list)
+    wall_s: float = 0.0
+
+    @property
+    def csv_path(self) -> Path:
+        return self.out_dir / "results.csv"
+
+    @property
+    def parquet_path(self) -> Path:
+        return self.out_dir / "results.parquet"
+
+
+def default_jobs() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not Linux
+        return os.cpu_count() or 1
+
+
+def run_sweep(runs: Sequence[RunSpec], out_dir: str | Path, jobs: int | None = None, backend: str = "local",
+              address: str | None = None, progress: bool = True) -> SweepResult:
+    """Fly ``runs`` in parallel, store each result, skip finished ones, write the combined table.
+
+    Args:
+        runs: from :func:`expand_runs`.
+        out_dir: sweep folder (created); runs go to ``runs/<run_id>/``, the table to ``results.csv/.parquet``.
+        jobs: parallel workers (default: the usable cores); 1 flies in this process.
+        backend: ``local`` (process pool) or ``ray`` (``ray.init(address=address)``; a local Ray instance
+            with ``jobs`` CPUs when no address is given).
+        address: Ray cluster address (``ray`` backend only).
+        progress: show a tqdm progress bar with ETA on stderr.
+
+    Raises:
+        RacemjError: unwritable ``out_dir``, bad ``jobs`` or ``backend``, Ray not installed.
+        KeyboardInterrupt: after storing every finished run and writing their table.
+    """
+    from tqdm import tqdm
+
+    from ..results import check_output_dir
+
+    if backend not in ("local", "ray"):
+        raise RacemjError(f"--backend = {backend!r}: one of local, ray")
+    jobs = default_jobs() if jobs is None else _positive_int(jobs, "--jobs")
+    out = check_output_dir(out_dir)
+    try:
+        (out / "runs").mkdir(exist_ok=True)
+    except OSError as exc:
+        raise RacemjError(f"--out = {str(out)!r}: cannot write there ({exc.strerror})") from None
+    t0 = time.perf_counter()
+    summaries: dict[str, dict] = {}
+    warnings: list[str] = []
+    todo: list[RunSpec] = []
+    for spec in runs:
+        summary, problem = load_summary(out, spec)
+        if summary is not None:
+            summaries[spec.run_id] = summary
+            continue
+        if problem:
+            warnings.append(f"{problem}; recomputing")
+        _clean_stale(run_dir(out, spec))
+        todo.append(spec)
+    skipped = len(runs) - len(todo)
+    bar = tqdm(total=len(runs), initial=skipped, unit="run", desc="sweep", disable=not progress, file=sys.stderr,
+               dynamic_ncols=True)
+    for w in warnings:
+        tqdm.write(f"racemj: warning: {w}", file=sys.stderr)
+
+    def done(spec: RunSpec, outcome) -> None:
+        summaries[spec.run_id] = store(out, spec, outcome)
+        bar.update(1)
+
+    try:
+        if not todo:
+            pass
+        elif backend == "ray":
+            _run_ray(todo, jobs, address, done)
+        elif jobs == 1 or len(todo) == 1:
+            for spec in todo:
+                done(spec, compute_run(spec))
+        else:
+            _run_local(todo, jobs, done)
+    finally:
+        bar.close()
+        rows = [summary_row(summaries[s.run_id]) for s in runs if s.run_id in summaries]
+        write_table(rows, out)
+    failed = [{"run_id": r["run_id"], "status": r["status"], "error": r["error"]} for r in rows
+              if r["status"] != "completed"]
+    return SweepResult(out_dir=out, rows=rows, computed=len(rows) - skipped, skipped=skipped, failed=failed,
+                       warnings=warnings, wall_s=time.perf_counter() - t0)
+
+
+def _run_local(todo: list[RunSpec], jobs: int, done: Callable) -> None:
+    """A pool of ``spawn``-ed processes (no fork after numba/tqdm threads); each flies many runs."""
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    pool = ProcessPoolExecutor(max_workers=min(jobs, len(todo)), mp_context=mp.get_context("spawn"),
+                               initializer=_worker_init)
+    futures = {pool.submit(compute_run, spec): spec for spec in todo}
+    stored = set()
+    try:
+        for fut in as_completed(futures):
+            spec = futures[fut]
+            try:
+                outcome = fut.result()
+            except Exception as exc:  # the worker process died (e.g. a segfault): record, go on
+                outcome = ("error", error_summary(spec, exc))
+            stored.add(fut)
+            done(spec, outcome)
+    except KeyboardInterrupt:
+        for fut in futures:
+            fut.cancel()
+        pool.shutdown(wait=True, cancel_futures=True)  # running runs take ~1 s: let them finish
+        for fut, spec in futures.items():
+            if fut not in stored and fut.done() and not fut.cancelled() and fut.exception() is None:
+                done(spec, fut.result())
+        raise
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _run_ray(todo: list[RunSpec], jobs: int, address: str | None, done: Callable) -> None:
+    """The same runs as Ray tasks; results come back to this driver, which stores them."""
+    try:
+        import ray
+    except ImportError:
+        raise RacemjError("--backend ray needs Ray: pip install 'racemj[cluster]'") from None
+    started = not ray.is_initialized()
+    if started:
+        kwargs = {"address": address or None, "include_dashboard": False, "log_to_driver": False}
+        if not address:
+            kwargs["num_cpus"] = jobs  # a local Ray instance; a cluster brings its own CPUs
+        ray.init(**kwargs)
+    task = ray.remote(num_cpus=1, max_retries=0)(compute_run)
+    refs = {task.remote(spec): spec for spec in todo}
+    pending = list(refs)
+    try:
+        while pending:
+            ready, pending = ray.wait(pending, num_returns=1)
+            for ref in ready:
+                try:
+                    outcome = ray.get(ref)
+                except Exception as exc:  # worker died
+                    outcome = ("error", error_summary(refs[ref], exc))
+                done(refs[ref], outcome)
+    except KeyboardInterrupt:
+        for ref in pending:
+            ray.cancel(ref, force=True)
+        raise
+    finally:
+        if started:
+            ray.shutdown()
