@@ -7,7 +7,7 @@ from pathlib import Path
 import mujoco
 
 from .airframe.mass import assembly_mass
-from .mjcf import HoverKey, add_hover_key, build_spec, scene_spec_xml, write_model
+from .mjcf import HoverKey, add_hover_key, build_spec, precise_xml, scene_spec_xml, write_model
 from .sim.simulator import Simulator
 from .vehicle import Vehicle
 
@@ -16,7 +16,7 @@ def generate_spec(vehicle: Vehicle) -> mujoco.MjSpec:
     """The vehicle's model spec with its ``hover`` keyframe solved on the model itself."""
     spec = build_spec(vehicle.airframe, assembly_mass(vehicle.airframe))
     model = mujoco.MjModel.from_xml_string(scene_spec_xml("drone.xml", vehicle.name),
-                                           {"drone.xml": spec.to_xml().encode()})
+                                           {"drone.xml": precise_xml(spec).encode()})
     sim = Simulator(vehicle, model=model)
     sim.reset()
     add_hover_key(spec, HoverKey(rotor_speed=sim.trim.rotor_speed, motor_torque=sim.trim.motor_torque))

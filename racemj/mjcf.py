@@ -244,11 +244,39 @@ def scene_spec_xml(model_file: str, name: str) -> str:
 """
 
 
+def _g(x: float) -> str:
+    return f"{float(x):.17g}"
+
+
+def precise_xml(spec: mujoco.MjSpec) -> str:
+    """``spec.to_xml()`` with every body inertial written at full double precision.
+
+    MuJoCo's XML writer prints 6 significant digits of the principal-axis inertia; the mass
+    properties computed by trimesh must survive the file to 1e-6 relative and better, so the
+    inertials are rewritten from the spec's own values (mass, COM, full inertia tensor).
+    """
+    import re
+
+    xml = spec.to_xml()
+    bodies = [b for b in spec.bodies if b.name and b.explicitinertial]
+    inertials = list(re.finditer(r"<inertial [^>]*/>", xml))
+    if len(inertials) != len(bodies):  # pragma: no cover - guards the writer's layout assumption
+        raise RuntimeError("unexpected inertial layout in the generated MJCF")
+    out, last = [], 0
+    for match, body in zip(inertials, bodies):
+        pos = " ".join(_g(v) for v in body.ipos)
+        full = " ".join(_g(v) for v in body.fullinertia)
+        out.append(xml[last:match.start()])
+        out.append(f'<inertial pos="{pos}" mass="{_g(body.mass)}" fullinertia="{full}"/>')
+        last = match.end()
+    out.append(xml[last:])
+    return "".join(out)
+
+
 def write_model(spec: mujoco.MjSpec, out_dir: Path, name: str) -> tuple[Path, Path]:
     """Write ``drone.xml`` and ``scene.xml`` into ``out_dir`` atomically; returns their paths."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    xml = spec.to_xml()
-    xml = f"<!-- {HEADER.format(name=name)} -->\n" + xml
+    xml = f"<!-- {HEADER.format(name=name)} -->\n" + precise_xml(spec)
     files = {out_dir / "drone.xml": xml, out_dir / "scene.xml": scene_spec_xml("drone.xml", name)}
     for path, text in files.items():
         tmp = path.with_suffix(path.suffix + ".tmp")

@@ -30,7 +30,8 @@ class Vehicle:
     @property
     def is_seed(self) -> bool:
         """True for the 15 shipped airframes (their models are committed under ``models/``)."""
-        return self.source is not None and self.source.resolve() == seed_airframe_path(self.name).resolve()
+        return (self.source is not None and self.name in seed_airframe_names()
+                and self.source.resolve() == seed_airframe_path(self.name).resolve())
 
 
 def resolve_airframe(name_or_path: str | Path) -> Path:

@@ -30,7 +30,7 @@
 
   <worldbody>
     <body name="frame" pos="0 0 1">
-      <inertial pos="0 0 0.0259215" quat="0 0.707107 0 0.707107" mass="0.50037" diaginertia="0.0015805 0.00127579 0.000743249"/>
+      <inertial pos="-2.1667994170792127e-18 -4.3335988341584257e-19 0.025921517075379867" mass="0.50037034528418867" fullinertia="0.00074324897668950256 0.0012757940926490343 0.0015804997991268081 0 -2.0328790734103208e-20 -6.7762635780344027e-21"/>
       <joint name="frame" type="free"/>
       <geom name="bottom_plate" class="visual" quat="1 0 0 0" type="mesh" rgba="0.08 0.08 0.09 1" mass="0" mesh="bottom_plate"/>
       <geom name="top_plate" class="visual" pos="0 0 -2.28983e-16" quat="1 0 0 0" type="mesh" rgba="0.08 0.08 0.09 1" mass="0" mesh="top_plate"/>
@@ -60,7 +60,7 @@
       <camera name="fpv" quat="-0.353553 -0.612372 0.612372 0.353553" pos="0.0725 0 0.015" fovy="120"/>
       <camera name="chase" quat="0.567307 0.422094 -0.422094 -0.567307" pos="-1.2 0 0.45" mode="track" fovy="60"/>
       <body name="rotor1" pos="-0.0810206 -0.0667882 0.01579">
-        <inertial pos="0 0 0" quat="0.5 0.5 -0.5 0.5" mass="0.0172" diaginertia="6.86302e-06 4.08656e-06 4.08656e-06"/>
+        <inertial pos="0 0 0" mass="0.0172" fullinertia="4.0865553600330578e-06 4.0865553600330578e-06 6.8630227634285206e-06 0 0 0"/>
         <joint name="rotor1" axis="0 0 -1"/>
         <geom name="bell1" class="visual" size="0.01375 0.006475" pos="0 0 -0.00126497" type="cylinder" rgba="0.55 0.1 0.1 1" mass="0"/>
         <geom name="prop1" class="visual" size="0.0635 0.0015" pos="0 0 0.00921003" type="cylinder" rgba="0.1 0.5 0.95 0.35" mass="0"/>
@@ -68,7 +68,7 @@
         <site name="rotor1" pos="0 0 0.00921003"/>
       </body>
       <body name="rotor2" pos="0.0810206 -0.0667882 0.01579">
-        <inertial pos="0 0 0" quat="0.5 0.5 -0.5 0.5" mass="0.0172" diaginertia="6.86302e-06 4.08656e-06 4.08656e-06"/>
+        <inertial pos="0 0 0" mass="0.0172" fullinertia="4.0865553600330578e-06 4.0865553600330578e-06 6.8630227634285206e-06 0 0 0"/>
         <joint name="rotor2"/>
         <geom name="bell2" class="visual" size="0.01375 0.006475" pos="0 0 -0.00126497" type="cylinder" rgba="0.55 0.1 0.1 1" mass="0"/>
         <geom name="prop2" class="visual" size="0.0635 0.0015" pos="0 0 0.00921003" type="cylinder" rgba="0.95 0.55 0.1 0.35" mass="0"/>
@@ -76,7 +76,7 @@
         <site name="rotor2" pos="0 0 0.00921003"/>
       </body>
       <body name="rotor3" pos="-0.0810206 0.0667882 0.01579">
-        <inertial pos="0 0 0" quat="0.5 0.5 -0.5 0.5" mass="0.0172" diaginertia="6.86302e-06 4.08656e-06 4.08656e-06"/>
+        <inertial pos="0 0 0" mass="0.0172" fullinertia="4.0865553600330578e-06 4.0865553600330578e-06 6.8630227634285206e-06 0 0 0"/>
         <joint name="rotor3"/>
         <geom name="bell3" class="visual" size="0.01375 0.006475" pos="0 0 -0.00126497" type="cylinder" rgba="0.55 0.1 0.1 1" mass="0"/>
         <geom name="prop3" class="visual" size="0.0635 0.0015" pos="0 0 0.00921003" type="cylinder" rgba="0.95 0.55 0.1 0.35" mass="0"/>
@@ -84,7 +84,7 @@
         <site name="rotor3" pos="0 0 0.00921003"/>
       </body>
       <body name="rotor4" pos="0.0810206 0.0667882 0.01579">
-        <inertial pos="0 0 0" quat="0.5 0.5 -0.5 0.5" mass="0.0172" diaginertia="6.86302e-06 4.08656e-06 4.08656e-06"/>
+        <inertial pos="0 0 0" mass="0.0172" fullinertia="4.0865553600330578e-06 4.0865553600330578e-06 6.8630227634285206e-06 0 0 0"/>
         <joint name="rotor4" axis="0 0 -1"/>
         <geom name="bell4" class="visual" size="0.01375 0.006475" pos="0 0 -0.00126497" type="cylinder" rgba="0.55 0.1 0.1 1" mass="0"/>
         <geom name="prop4" class="visual" size="0.0635 0.0015" pos="0 0 0.00921003" type="cylinder" rgba="0.1 0.5 0.95 0.35" mass="0"/>

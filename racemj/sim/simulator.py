@@ -22,7 +22,7 @@ from ..conventions import AIR_DENSITY, GRAVITY
 from ..errors import RacemjError
 from ..guidance.params import PilotParams, default_pilot
 from ..guidance.pilot import OUT_SIZE, pilot_reset, turn_speeds
-from ..mjcf import build_spec, scene_spec_xml
+from ..mjcf import build_spec, precise_xml, scene_spec_xml
 from ..paths import MODELS_DIR
 from ..physics.propeller import hover_induced_velocity
 from ..tracks.track import GATE_COLS, Track
@@ -43,7 +43,7 @@ def compile_model(vehicle: Vehicle) -> mujoco.MjModel:
     if vehicle.is_seed and scene.is_file():
         return mujoco.MjModel.from_xml_path(str(scene))
     spec = build_spec(vehicle.airframe, assembly_mass(vehicle.airframe))
-    drone_xml = spec.to_xml()
+    drone_xml = precise_xml(spec)
     return mujoco.MjModel.from_xml_string(scene_spec_xml("drone.xml", vehicle.name), {"drone.xml": drone_xml.encode()})
 
 
@@ -95,7 +95,13 @@ def read_geometry(model: mujoco.MjModel) -> Geometry:
         inertia_W += Rb @ np.diag(model.body_inertia[b]) @ Rb.T + model.body_mass[b] * (r @ r * np.eye(3) - np.outer(r, r))
     rotor_B = np.array([R.T @ (data.xipos[b] - p0) for b in rotors])
     spin = np.array([np.sign(model.jnt_axis[model.joint(f"rotor{n}").id][2]) for n in range(1, 5)])
-    rotor_inertia = np.array([model.body_inertia[b][2] for b in rotors])
+    rotor_inertia = np.zeros(4)
+    for j, b in enumerate(rotors):  # inertia about the hinge axis (MuJoCo stores principal axes, any order)
+        axis = model.jnt_axis[model.joint(f"rotor{j + 1}").id]
+        rot = np.zeros(9)
+        mujoco.mju_quat2Mat(rot, model.body_iquat[b])
+        rot = rot.reshape(3, 3)
+        rotor_inertia[j] = axis @ rot @ np.diag(model.body_inertia[b]) @ rot.T @ axis
     return Geometry(mass=mass, com_B=R.T @ (com_W - p0), inertia_B=R.T @ inertia_W @ R, rotor_B=rotor_B,
                     spin=spin, rotor_inertia=rotor_inertia)
 
