@@ -1,0 +1,63 @@
+"""``racemj render`` (offscreen MP4 of a lap) and ``racemj replay`` (open a saved rerun recording)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from ..errors import RacemjError
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("render", help="render a lap offscreen to MP4 (FPV, chase or top camera)",
+                              description="Fly AIRFRAME around TRACK and render the lap offscreen (EGL, OSMesa "
+                                          "fallback) to an H.264 MP4, with an FPV-style OSD.")
+    p.add_argument("airframe", metavar="AIRFRAME", help="seed airframe name or airframe YAML")
+    p.add_argument("track", metavar="TRACK", help="shipped track name or track YAML")
+    p.add_argument("-o", "--output", required=True, metavar="FILE.mp4", help="video file to write")
+    p.add_argument("--camera", default="fpv", help="fpv | chase | top (default fpv)")
+    p.add_argument("--size", default="640x360", metavar="WxH", help="frame size in pixels, even (default 640x360)")
+    p.add_argument("--fps", default="30", metavar="N", help="frames per second of simulated time (default 30)")
+    p.add_argument("--no-osd", action="store_true", help="no speed / lap clock / battery overlay")
+    p.add_argument("--still", metavar="F.png", help="also write a mid-run frame as PNG")
+    p.add_argument("--duration", metavar="S", help="stop after S seconds of simulated time")
+    p.set_defaults(func=_render)
+
+    r = subparsers.add_parser("replay", help="open a saved rerun recording (.rrd) in the viewer",
+                              description="Open FILE.rrd (written by `racemj fly --save`) in the rerun viewer.")
+    r.add_argument("file", metavar="FILE.rrd")
+    r.set_defaults(func=_replay)
+
+
+def _number(text, flag: str) -> float:
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        raise RacemjError(f"{flag} {text!r}: expected a number") from None
+    if not math.isfinite(value) or value <= 0:
+        raise RacemjError(f"{flag} {text!r}: must be a positive number")
+    return value
+
+
+def _render(args) -> int:
+    from ..render import CAMERAS, render_lap
+    from ..render.video import parse_size
+    from ..tracks import load_track
+    from ..vehicle import load_vehicle
+
+    if args.camera not in CAMERAS:
+        raise RacemjError(f"--camera {args.camera!r}: unknown camera; allowed: {', '.join(CAMERAS)}")
+    size = parse_size(args.size, "--size")
+    fps = _number(args.fps, "--fps")
+    duration = _number(args.duration, "--duration") if args.duration is not None else None
+    result = render_lap(load_vehicle(args.airframe), load_track(args.track), Path(args.output), camera=args.camera,
+                        size=size, fps=fps, osd=not args.no_osd, duration_s=duration, still_path=args.still)
+    print(f"wrote {result.path}: {result.frames} frames at {result.fps:g} fps ({result.sim_time_s:.2f} s simulated)"
+          + (f"; still {result.still_path}" if result.still_path else ""))
+    return 0
+
+
+def _replay(args) -> int:
+    from ..viz import replay
+
+    return replay(Path(args.file))
