@@ -1,0 +1,33 @@
+"""``racemj bench``: step rates and sweep wall time on this machine (see :mod:`racemj.bench`)."""
+
+from __future__ import annotations
+
+import json
+
+
+def cmd_bench(args) -> int:
+    from ..bench import bench_step, format_bench
+
+    res = bench_step(args.airframe, args.track, steps=args.steps)
+    if args.sweep:
+        try:
+            from ..batch.sweep import bench_sweep
+        except ImportError:  # pragma: no cover
+            bench_sweep = None
+        if bench_sweep is not None:
+            res.update({f"sweep_{k}": v for k, v in bench_sweep().items()})
+    print(json.dumps(res, indent=2) if args.json else format_bench(res))
+    return 0
+
+
+def register(sub) -> None:
+    p = sub.add_parser("bench", help="benchmark the compiled step against bare mj_step",
+                       description="Steps per second of bare mj_step, the open-loop propulsion step and the full stack "
+                                   "(physics + controller + pilot + metrics), their ratio and the real-time factor; "
+                                   "--sweep adds the wall time of the full 15 × 5 sweep.")
+    p.add_argument("--airframe", default="SY250")
+    p.add_argument("--track", default="square")
+    p.add_argument("--steps", type=int, default=200_000)
+    p.add_argument("--sweep", action="store_true", help="also time the full 15 airframes × 5 tracks sweep")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_bench)
