@@ -1,0 +1,366 @@
+"""Per-airframe control design with python-control: tune the cascade loop by loop, inner to outer.
+
+For every loop the feedback controller is the continuous PID ``C(s)`` (:func:`racemj.control.pid.pid_tf`);
+with derivative on measurement the reference path is only ``Kp + Ki/s``, so the closed loop from the
+reference is ``T = C_ref P / (1 + C P)`` and the margins are those of ``L = C P``. Plants are the
+analytic hover plants of :mod:`racemj.analysis.linearize` (motor lag, sample-and-hold and actuation
+delays as Padé approximants).
+
+Search (a small grid per loop, structured so each candidate is a physically sensible shape):
+
+* rate: PID with the derivative zero near the motor pole (``Kd = Kp·r·τ``, r ∈ {0.5, 0.75, 1}),
+  ``Kp = I ω_c``, integral ``Ki = Kp ω_c/k``; the fastest candidate whose margins clear the
+  requirements with a buffer is kept (the outer loops need bandwidth).
+* attitude: proportional (as the default cascade), ``Kp`` on a grid; fastest with buffer, at most
+  1/``separation_min`` of the rate loop's bandwidth.
+* x–y position and altitude: PID on a grid of ``(ω_n, ζ)`` with ``Kp = ω_n²``, ``Kd = 2ζω_n`` and a small
+  integral; the candidate nearest the middle of the required ranges is kept.
+
+When no candidate meets every requirement, the one with the smallest normalised violation is kept and
+its misses are reported. Output limits stay those of :data:`~racemj.control.gains.DEFAULT_GAINS`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from ..control.gains import DEFAULT_GAINS, LOOP_NAMES, CascadeGains, gains_to_dict
+from ..control.pid import PIDGains
+from .linearize import LoopPlants, loop_plants
+from .requirements import Requirements, load_requirements
+
+METRIC_KEYS = ("rise_time_s", "settling_time_s", "overshoot_pct", "peak_time_s", "gain_margin_db",
+               "phase_margin_deg", "bandwidth_rad_s")
+_INNER_OF = {"att_roll": "rate_roll", "att_pitch": "rate_pitch", "att_yaw": "rate_yaw",
+             "pos_x": "att_pitch", "pos_y": "att_roll"}
+_MARGIN_BUFFER_DB = 2.0
+_MARGIN_BUFFER_DEG = 5.0
+_RATE_N = 500.0  # rate-loop derivative filter, rad/s (N dt = 0.5 at 1 kHz: the filter's lag stays small at crossover)
+_POS_N = 60.0
+
+
+@dataclass(frozen=True)
+class LoopDesign:
+    """One designed loop: gains, linear models (python-control) and metrics against requirements.
+
+    Attributes:
+        name: loop name (:data:`~racemj.control.gains.LOOP_NAMES`).  gains: its PID gains.
+        plant: plant P(s).  open_loop: L = C P.  closed_loop: reference → output T(s).
+        metrics: dict of :data:`METRIC_KEYS` (s, %, dB, deg, rad/s; inf margin = no crossing).
+        misses: one reason per unmet requirement (empty: pass).
+    """
+
+    name: str
+    gains: PIDGains
+    plant: object
+    open_loop: object
+    closed_loop: object
+    metrics: dict
+    misses: tuple[str, ...]
+
+    @property
+    def passed(self) -> bool:
+        return not self.misses
+
+
+@dataclass(frozen=True)
+class DesignResult:
+    """Designed cascade of one airframe: gains and per-loop designs (inner to outer)."""
+
+    airframe: str
+    gains: CascadeGains
+    loops: dict = field(default_factory=dict)
+    plants: LoopPlants | None = None
+    requirements: Requirements | None = None
+
+    @property
+    def passed(self) -> bool:
+        return all(d.passed for d in self.loops.values())
+
+    def as_dict(self) -> dict:
+        """JSON-ready: ``{"airframe", "pass", "loops": {loop: {metrics..., "pass", "misses"}}, "gains"}``."""
+        loops = {}
+        for name, d in self.loops.items():
+            row = {k: _json_number(v) for k, v in d.metrics.items()}
+            row["pass"] = d.passed
+            row["misses"] = list(d.misses)
+            loops[name] = row
+        return {"airframe": self.airframe, "pass": self.passed, "loops": loops, "gains": gains_to_dict(self.gains)}
+
+
+def _json_number(x: float):
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
+# -- evaluation -----------------------------------------------------------------------------------------------
+def closed_loops(gains: PIDGains, plant):
+    """``(L, T)``: open loop C·P and the reference → output closed loop (derivative on measurement aware)."""
+    import control
+
+    from ..control.pid import pid_tf
+
+    C = pid_tf(gains)
+    L = C * plant
+    if gains.d_on_measurement:
+        C_ref = pid_tf(replace(gains, kd=0.0))
+    else:
+        C_ref = C
+    T = control.minreal(C_ref * plant / (1 + L), verbose=False)
+    return L, T
+
+
+def loop_metrics(L, T, t_final: float, n_points: int = 500) -> dict:
+    """Step, margin and bandwidth metrics of a loop (see :data:`METRIC_KEYS`); NaN where unstable."""
+    import control
+
+    out = dict.fromkeys(METRIC_KEYS, math.nan)
+    poles = control.poles(T)
+    if np.any(np.real(poles) >= -1e-9):
+        return out
+    t = np.linspace(0.0, t_final, n_points)
+    resp = control.step_response(T, t)
+    info = control.step_info(resp.outputs, resp.time, SettlingTimeThreshold=0.02, RiseTimeLimits=(0.1, 0.9))
+    gm, pm, _, _ = control.margin(L)
+    out.update(rise_time_s=float(info["RiseTime"]), settling_time_s=float(info["SettlingTime"]),
+               overshoot_pct=float(info["Overshoot"]), peak_time_s=float(info["PeakTime"]),
+               gain_margin_db=float(20 * math.log10(gm)) if gm and math.isfinite(gm) and gm > 0 else math.inf,
+               phase_margin_deg=float(pm) if math.isfinite(pm) else math.inf,
+               bandwidth_rad_s=float(control.bandwidth(T)))
+    return out
+
+
+def check_metrics(metrics: dict, req, inner_bw: float | None, separation: float) -> tuple[str, ...]:
+    """Reasons why ``metrics`` miss ``req`` (a :class:`~racemj.analysis.requirements.LoopRequirements`)."""
+    if any(math.isnan(metrics[k]) for k in ("rise_time_s", "bandwidth_rad_s")):
+        return ("closed loop unstable",)
+    misses = []
+    for key, (lo, hi), unit in (("rise_time_s", req.rise_time, "s"), ("settling_time_s", req.settling_time, "s"),
+                                ("overshoot_pct", req.overshoot, "%")):
+        v = metrics[key]
+        if v < lo:
+            misses.append(f"{key} {v:.4g} {unit} < min {lo:g} {unit}")
+        elif v > hi:
+            misses.append(f"{key} {v:.4g} {unit} > max {hi:g} {unit}")
+    if metrics["gain_margin_db"] < req.gain_margin_db:
+        misses.append(f"gain_margin_db {metrics['gain_margin_db']:.3g} dB < min {req.gain_margin_db:g} dB")
+    if metrics["phase_margin_deg"] < req.phase_margin_deg:
+        misses.append(f"phase_margin_deg {metrics['phase_margin_deg']:.3g} deg < min {req.phase_margin_deg:g} deg")
+    if inner_bw is not None and metrics["bandwidth_rad_s"] * separation > inner_bw:
+        misses.append(f"bandwidth_rad_s {metrics['bandwidth_rad_s']:.3g} rad/s > inner loop's {inner_bw:.3g} rad/s"
+                      f" / separation {separation:g}")
+    return tuple(misses)
+
+
+def _violation(metrics: dict, req, inner_bw, separation) -> float:
+    """Normalised sum of requirement violations (0 when all are met; large when unstable)."""
+    if any(math.isnan(metrics[k]) for k in ("rise_time_s", "bandwidth_rad_s")):
+        return 1e9
+    v = 0.0
+    for key, (lo, hi) in (("rise_time_s", req.rise_time), ("settling_time_s", req.settling_time),
+                          ("overshoot_pct", req.overshoot)):
+        x = metrics[key]
+        scale = hi if math.isfinite(hi) else max(lo, 1.0)
+        v += max(lo - x, 0.0) / scale + (max(x - hi, 0.0) / scale if math.isfinite(hi) else 0.0)
+    v += max(req.gain_margin_db - metrics["gain_margin_db"], 0.0) / 6.0
+    v += max(req.phase_margin_deg - metrics["phase_margin_deg"], 0.0) / 45.0
+    if inner_bw is not None:
+        v += max(metrics["bandwidth_rad_s"] * separation / inner_bw - 1.0, 0.0)
+    return v
+
+
+def _centre_distance(metrics: dict, req) -> float:
+    d = 0.0
+    for key, (lo, hi) in (("rise_time_s", req.rise_time), ("settling_time_s", req.settling_time),
+                          ("overshoot_pct", req.overshoot)):
+        if math.isfinite(hi) and hi > lo:
+            d += ((metrics[key] - 0.5 * (lo + hi)) / (hi - lo)) ** 2
+    return d
+
+
+def _choose(name, candidates, plant, req, inner_bw, separation, t_final, prefer_fast: bool) -> LoopDesign:
+    best = None
+    best_key = None
+    for g in candidates:
+        L, T = closed_loops(g, plant)
+        m = loop_metrics(L, T, t_final)
+        misses = check_metrics(m, req, inner_bw, separation)
+        if misses:
+            key = (1, _violation(m, req, inner_bw, separation))
+        elif prefer_fast:
+            buffered = (m["gain_margin_db"] >= req.gain_margin_db + _MARGIN_BUFFER_DB
+                        and m["phase_margin_deg"] >= req.phase_margin_deg + _MARGIN_BUFFER_DEG)
+            key = (0, (0.0 if buffered else 1.0) - m["bandwidth_rad_s"] * 1e-6)
+        else:
+            key = (0, _centre_distance(m, req))
+        if best_key is None or key < best_key:
+            best_key = key
+            best = LoopDesign(name=name, gains=g, plant=plant, open_loop=L, closed_loop=T, metrics=m, misses=misses)
+    return best
+
+
+# -- the design ---------------------------------------------------------------------------------------------
+def _rate_candidates(name: str, base: PIDGains, inertia: float, tau: float, ratios):
+    for wc in np.geomspace(40.0, 400.0, 12):
+        kp = inertia * wc
+        for r in ratios:
+            for k_int in (10.0, 30.0):
+                yield replace(base, kp=float(kp), ki=float(kp * wc / k_int), kd=float(kp * r * tau), n=_RATE_N,
+                              loop=name)
+
+
+def _attitude_candidates(name: str, base: PIDGains):
+    for kp in np.geomspace(4.0, 60.0, 16):
+        yield replace(base, kp=float(kp), ki=0.0, kd=0.0, loop=name)
+
+
+def _second_order_candidates(name: str, base: PIDGains, wn_range, zetas, n: float, ki_ratio: float):
+    for wn in np.geomspace(*wn_range, 14):
+        for zeta in zetas:
+            kp = wn * wn
+            yield replace(base, kp=float(kp), ki=float(kp * wn * ki_ratio), kd=float(2.0 * zeta * wn), n=n, loop=name)
+
+
+def _scaled(design: LoopDesign, name: str, factor: float, plant) -> LoopDesign:
+    """The same loop shape for a plant that differs only by a gain 1/factor (pitch vs roll inertia)."""
+    g = design.gains
+    gains = replace(g, kp=g.kp * factor, ki=g.ki * factor, kd=g.kd * factor, loop=name)
+    L, T = closed_loops(gains, plant)
+    return replace(design, name=name, gains=gains, plant=plant, open_loop=L, closed_loop=T)
+
+
+def design_airframe(vehicle, requirements: Requirements | None = None, *, sim=None,
+                    base: CascadeGains = DEFAULT_GAINS) -> DesignResult:
+    """Tune every loop of ``vehicle``'s cascade, inner to outer, against ``requirements``.
+
+    Roll and pitch differ only by their inertia, so the pitch rate loop is the roll design scaled by
+    ``I_yy/I_xx`` (identical loop shape and metrics); the pitch attitude loop and the y position loop
+    then equal their roll/x counterparts.
+
+    Args:
+        vehicle: a :class:`racemj.vehicle.Vehicle`.
+        requirements: default :func:`~racemj.analysis.requirements.load_requirements` ().
+        sim: an existing :class:`~racemj.sim.simulator.Simulator` of the vehicle (built if None; only
+            its compiled model and hover trim are used — no simulation is run).
+        base: gains supplying loop rates, tilt limit, output limits and anti-windup settings.
+    """
+    from ..sim.simulator import Simulator
+
+    req = requirements if requirements is not None else load_requirements()
+    if sim is None:
+        sim = Simulator(vehicle, gains=base)
+    plants = loop_plants(sim, base)
+    sep = req.separation_min
+    tau = plants.tau_motor
+    loops: dict[str, LoopDesign] = {}
+    loops["rate_roll"] = _choose("rate_roll", _rate_candidates("rate_roll", base.rate_roll, plants.inertia[0], tau,
+                                                               (0.5, 0.75, 1.0)),
+                                 plants.rate_plant(0), req.of("rate_roll"), None, sep, 0.3, prefer_fast=True)
+    loops["rate_pitch"] = _scaled(loops["rate_roll"], "rate_pitch", plants.inertia[1] / plants.inertia[0],
+                                  plants.rate_plant(1))
+    # yaw: the frame feels the motor torque directly (lead in the plant), so little derivative is needed
+    loops["rate_yaw"] = _choose("rate_yaw", _rate_candidates("rate_yaw", base.rate_yaw, plants.inertia[2], tau,
+                                                             (0.0, 0.25)),
+                                plants.rate_plant(2), req.of("rate_yaw"), None, sep, 0.3, prefer_fast=True)
+    for name in ("att_roll", "att_yaw"):
+        inner = loops[_INNER_OF[name]]
+        loops[name] = _choose(name, _attitude_candidates(name, base.loop(name)),
+                              plants.attitude_plant(inner.closed_loop), req.of(name),
+                              inner.metrics["bandwidth_rad_s"], sep, 1.0, prefer_fast=True)
+    loops["att_pitch"] = _scaled(loops["att_roll"], "att_pitch", 1.0, plants.attitude_plant(loops["rate_pitch"].closed_loop))
+    loops["pos_x"] = _choose("pos_x", _second_order_candidates("pos_x", base.pos_x, (3.0, 20.0),
+                                                               (0.45, 0.55, 0.65, 0.75), _POS_N, 1.0 / 40.0),
+                             plants.position_plant(loops["att_pitch"].closed_loop), req.of("pos_x"),
+                             loops["att_pitch"].metrics["bandwidth_rad_s"], sep, 2.0, prefer_fast=False)
+    loops["pos_y"] = _scaled(loops["pos_x"], "pos_y", 1.0, plants.position_plant(loops["att_roll"].closed_loop))
+    loops["alt"] = _choose("alt", _second_order_candidates("alt", base.alt, (2.0, 15.0), (0.6, 0.7, 0.8, 0.9),
+                                                           40.0, 1.0 / 40.0),
+                           plants.altitude_plant(), req.of("alt"), None, sep, 4.0, prefer_fast=False)
+    gains = replace(base, **{name: loops[name].gains for name in LOOP_NAMES})
+    ordered = {name: loops[name] for name in LOOP_NAMES}
+    return DesignResult(airframe=vehicle.name, gains=gains, loops=ordered, plants=plants, requirements=req)
+
+
+GAINS_HEADER = """Generated by `racemj design {name} --save` (racemj.analysis.design): tuned with python-control
+on the hover plants of the compiled model against {req}.
+Edit by re-running the design (or override with your own gains file); units: rate loops N·m per rad/s,
+attitude loops rad/s per rad, position and altitude loops m/s² per m."""
+
+
+def save_tuned_gains(vehicle, result: DesignResult, models_dir=None):
+    """Write ``models/<NAME>/gains.yaml`` (generated header, :func:`~racemj.control.gains.save_gains`); returns the path."""
+    from ..control.gains import save_gains
+    from ..paths import MODELS_DIR
+
+    root = MODELS_DIR if models_dir is None else models_dir
+    path = root / vehicle.name / "gains.yaml"
+    req = result.requirements.source if result.requirements is not None else "the default requirements"
+    from ..paths import REPO_DIR
+
+    try:
+        req = str(type(path)(req).resolve().relative_to(REPO_DIR))
+    except (ValueError, OSError):
+        pass
+    save_gains(result.gains, path, header=GAINS_HEADER.format(name=vehicle.name, req=req))
+    return path
+
+
+def write_design_plots(result: DesignResult, out_dir) -> list:
+    """Bode, root-locus and step plots per loop as PNG into ``out_dir``; returns the paths written."""
+    from pathlib import Path
+
+    import control
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for name, d in result.loops.items():
+        stem = f"{result.airframe}_{name}"
+        fig = plt.figure(figsize=(7, 6))
+        control.bode_plot(d.open_loop, omega_limits=(0.1, 2000.0), display_margins=True)
+        plt.suptitle(f"{result.airframe} {name}: open loop L = C P")
+        p = out / f"{stem}_bode.png"
+        plt.savefig(p, dpi=90)
+        plt.close("all")
+        paths.append(p)
+
+        fig = plt.figure(figsize=(6, 6))
+        control.root_locus_plot(d.open_loop, grid=False)
+        poles = control.poles(d.closed_loop)
+        plt.plot(np.real(poles), np.imag(poles), "r*", label="closed-loop poles")
+        bw = max(d.metrics.get("bandwidth_rad_s", 10.0) or 10.0, 1.0)
+        plt.xlim(-8 * bw, 2 * bw)
+        plt.ylim(-5 * bw, 5 * bw)
+        plt.title(f"{result.airframe} {name}: root locus of L")
+        p = out / f"{stem}_rlocus.png"
+        plt.savefig(p, dpi=90)
+        plt.close("all")
+        paths.append(p)
+
+        fig, ax = plt.subplots(figsize=(7, 4))
+        t_end = max(4.0 * (d.metrics["settling_time_s"] if math.isfinite(d.metrics["settling_time_s"]) else 1.0), 0.05)
+        resp = control.step_response(d.closed_loop, np.linspace(0.0, t_end, 800))
+        ax.plot(resp.time, np.squeeze(resp.outputs), label="linear closed loop")
+        ax.axhline(1.0, color="k", lw=0.5)
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("output / step")
+        m = d.metrics
+        ax.set_title(f"{result.airframe} {name}: rise {m['rise_time_s']:.3g} s, settle {m['settling_time_s']:.3g} s, "
+                     f"OS {m['overshoot_pct']:.3g} % ({'pass' if d.passed else 'FAIL'})", fontsize=9)
+        ax.grid(True)
+        p = out / f"{stem}_step.png"
+        fig.savefig(p, dpi=90)
+        plt.close(fig)
+        paths.append(p)
+    return paths
+
+
+__all__ = ["DesignResult", "LoopDesign", "METRIC_KEYS", "check_metrics", "closed_loops", "design_airframe",
+           "loop_metrics", "save_tuned_gains", "write_design_plots"]

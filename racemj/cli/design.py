@@ -1,0 +1,84 @@
+"""``racemj design``: tune the cascade of an airframe with python-control and report each loop."""
+
+from __future__ import annotations
+
+import json
+import math
+
+_HELP = """Tune every PID loop of an airframe's cascade (rate -> attitude -> x-y position, altitude) on
+its hover plants with python-control, and report per loop: rise time, settling time, overshoot,
+peak time, gain margin, phase margin and closed-loop bandwidth, each against its requirement.
+Requirements: racemj/analysis/requirements.yaml (x-y position = the paper's Table 3), or --requirements.
+Exit status 0 when every loop of every airframe passes, 1 when some loop misses, 2 on bad input."""
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("design", help="tune and check the control loops of an airframe", description=_HELP)
+    p.add_argument("name", nargs="?", help="seed airframe name (e.g. SY250) or airframe YAML file")
+    p.add_argument("--all", action="store_true", help="design all 15 seed airframes")
+    p.add_argument("--json", action="store_true", help="print the results as JSON instead of tables")
+    p.add_argument("--plots", metavar="DIR", help="write Bode, root-locus and step plots (PNG) per loop into DIR")
+    p.add_argument("--save", action="store_true", help="write the tuned gains to models/<NAME>/gains.yaml")
+    p.add_argument("--requirements", metavar="FILE", help="requirements YAML overriding the defaults")
+    p.set_defaults(func=run)
+
+
+def _fmt(x) -> str:
+    return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else ("inf" if math.isinf(x) else f"{x:.4g}")
+
+
+def _range(lo, hi, unit) -> str:
+    if math.isinf(hi):
+        return f">= {lo:g} {unit}"
+    return f"{lo:g}-{hi:g} {unit}" if lo > 0 else f"<= {hi:g} {unit}"
+
+
+def format_table(result) -> str:
+    """A plain-text table per loop: metric, value, requirement, pass/fail."""
+    lines = [f"{result.airframe}: {'all loops pass' if result.passed else 'some loops miss'}"]
+    for name, d in result.loops.items():
+        req = result.requirements.of(name)
+        m = d.metrics
+        lines.append(f"  {name:<10} kp={d.gains.kp:.4g} ki={d.gains.ki:.4g} kd={d.gains.kd:.4g}  "
+                     f"{'PASS' if d.passed else 'FAIL'}")
+        rows = [("rise_time_s", _range(*req.rise_time, "s")), ("settling_time_s", _range(*req.settling_time, "s")),
+                ("overshoot_pct", _range(*req.overshoot, "%")), ("peak_time_s", ""),
+                ("gain_margin_db", f">= {req.gain_margin_db:g} dB"),
+                ("phase_margin_deg", f">= {req.phase_margin_deg:g} deg"), ("bandwidth_rad_s", "")]
+        for key, want in rows:
+            bad = any(miss.startswith(key) for miss in d.misses)
+            lines.append(f"      {key:<17} {_fmt(m[key]):>9}   {want:<16} {'fail' if bad else ('ok' if want else '')}")
+        for miss in d.misses:
+            if miss.startswith("bandwidth") or miss.startswith("closed"):
+                lines.append(f"      miss: {miss}")
+    return "\n".join(lines)
+
+
+def run(args) -> int:
+    from ..airframe.spec import seed_airframe_names
+    from ..analysis.design import design_airframe, save_tuned_gains, write_design_plots
+    from ..analysis.requirements import load_requirements
+    from ..errors import RacemjError
+    from ..vehicle import load_vehicle
+
+    if args.all == bool(args.name):
+        raise RacemjError("design: give an airframe NAME or --all (not both)")
+    names = list(seed_airframe_names()) if args.all else [args.name]
+    req = load_requirements(args.requirements)
+    results = []
+    for name in names:
+        vehicle = load_vehicle(name)
+        result = design_airframe(vehicle, req)
+        results.append(result)
+        if args.save:
+            path = save_tuned_gains(vehicle, result)
+            if not args.json:
+                print(f"wrote {path}")
+        if args.plots:
+            write_design_plots(result, args.plots)
+        if not args.json:
+            print(format_table(result))
+    if args.json:
+        out = results[0].as_dict() if len(results) == 1 else {r.airframe: r.as_dict() for r in results}
+        print(json.dumps(out, indent=2))
+    return 0 if all(r.passed for r in results) else 1
