@@ -229,6 +229,7 @@ class Simulator:
             S[S_CURRENT_MEAN:S_CURRENT_MEAN + 4] = trim.current
             S[S_THROTTLE:S_THROTTLE + 4] = trim.throttle
             S[S_TCMD:S_TCMD + 4] = trim.thrust
+            S[S_THRUST:S_THRUST + 4] = trim.thrust  # hover: thrust effectiveness 1 from the first step
             S[S_VBATT] = trim.vbatt
             S[S_COLLECTIVE] = trim.thrust.sum()
             self.data.ctrl[:] = trim.motor_torque
