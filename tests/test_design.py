@@ -1,0 +1,189 @@
+"""Control design: analytic plants vs MuJoCo's finite-difference linearisation, requirement checks,
+nonlinear MuJoCo closed loop vs the linear prediction, disturbance/saturation, bad input."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from racemj.analysis.design import design_airframe
+from racemj.analysis.linearize import analytic_rate_jacobian, linearize_hover, loop_plants, spin_axis_inertia
+from racemj.analysis.requirements import load_requirements, requirements_from_dict
+from racemj.errors import RacemjError
+from racemj.sim.layout import MODE_POSITION, MODE_RATE, T_COL
+from racemj.sim.simulator import Simulator
+from racemj.vehicle import load_vehicle
+
+
+@pytest.fixture(scope="module")
+def sy250():
+    vehicle = load_vehicle("SY250")
+    sim = Simulator(vehicle)
+    result = design_airframe(vehicle, sim=sim)
+    return vehicle, sim, result
+
+
+@pytest.mark.parametrize("name", ["SY250", "HS200"])
+def test_analytic_plant_matches_mjd_transitionFD(name):
+    sim = Simulator(load_vehicle(name))
+    lin = linearize_hover(sim)
+    Jv = lin.velocity_jacobian()
+    # roll/pitch rows: ∂ω̇/∂Ω_j from the FD of the full model (thrust recomputed from perturbed Ω) vs I⁻¹ B_τ 2k_TΩ
+    fd = Jv[3:5, 6:10]
+    an = analytic_rate_jacobian(sim, lin.rotor_speed)[0:2]
+    assert np.allclose(fd, an, rtol=0.01, atol=0.01 * np.abs(an).max())  # 1 %: same law, only FD error
+    # rotor hinge torque → rotor acceleration: 1/J about the spin axis (coupling with the frame ≪ 1 %)
+    J = spin_axis_inertia(sim.model, 1)
+    assert np.allclose(np.diag(lin.torque_jacobian()[6:10]), 1.0 / J, rtol=0.01)
+    # the aerodynamic part of the rotor pole: −2 k_Q Ω / J (the electrical part is outside MuJoCo)
+    k_q = sim.vehicle.propulsion.propeller.k_q
+    assert np.allclose(np.diag(Jv[6:10, 6:10]), -2 * k_q * lin.rotor_speed / J, rtol=0.01)
+    # the analytic rate plant's high-frequency gain 1/I_xx is the FD torque → roll acceleration gain
+    plants = loop_plants(sim)
+    tau_x = sim.allocation[1] * 2 * sim.vehicle.propulsion.propeller.k_t * lin.rotor_speed  # N·m per rad/s per rotor
+    j = int(np.argmax(np.abs(tau_x)))
+    assert fd[0, j] / tau_x[j] == pytest.approx(1.0 / plants.inertia[0], rel=0.03)
+
+
+def test_results_list_exactly_the_misses(sy250):
+    vehicle, sim, result = sy250
+    req = result.requirements
+    for name in ("NSY230", "HS200"):
+        other = design_airframe(load_vehicle(name), req)
+        for r in (result, other):
+            d = r.as_dict()
+            for loop, row in d["loops"].items():
+                assert row["pass"] == (not row["misses"])
+                lr = req.of(loop)
+                rise = row["rise_time_s"]
+                in_range = lr.rise_time[0] <= rise <= lr.rise_time[1]
+                assert in_range == (not any(m.startswith("rise_time_s") for m in row["misses"]))
+                gm_ok = row["gain_margin_db"] is None or row["gain_margin_db"] >= lr.gain_margin_db
+                assert gm_ok == (not any(m.startswith("gain_margin") for m in row["misses"]))
+
+
+def _step_info(t, y, final):
+    import control
+
+    return control.step_info(y, t, yfinal=final, SettlingTimeThreshold=0.02)
+
+
+def test_roll_rate_step_nonlinear_matches_linear(sy250):
+    import control
+
+    vehicle, _, result = sy250
+    sim = Simulator(vehicle, gains=result.gains)
+    sim.reset((0, 0, 5.0))
+    step = 2.0
+    sim.set_command(MODE_RATE, (step, 0.0, 0.0, float(sim.trim.thrust.sum())))
+    sim.step(400, trace_every=1)
+    t = sim.trace[:, T_COL["t"]]
+    p = sim.trace[:, T_COL["p"]]
+    nl = _step_info(t, p, step)
+    T = result.loops["rate_roll"].closed_loop
+    resp = control.step_response(T, t)
+    lin = _step_info(resp.time, np.squeeze(resp.outputs), 1.0)
+    assert nl["RiseTime"] == pytest.approx(lin["RiseTime"], rel=0.2)
+    assert nl["Overshoot"] == pytest.approx(lin["Overshoot"], rel=0.2, abs=2.0)  # abs: % points near 0
+
+
+def test_position_step_nonlinear_matches_linear(sy250):
+    import control
+
+    vehicle, _, result = sy250
+    sim = Simulator(vehicle, gains=result.gains)
+    sim.reset((0, 0, 2.0))
+    step = 1.0
+    sim.set_command(MODE_POSITION, (step, 0.0, 2.0, 0.0))
+    sim.step(3000, trace_every=1)
+    t = sim.trace[:, T_COL["t"]]
+    x = sim.trace[:, T_COL["x"]]
+    nl = _step_info(t, x, step)
+    resp = control.step_response(result.loops["pos_x"].closed_loop, t)
+    lin = _step_info(resp.time, np.squeeze(resp.outputs), 1.0)
+    assert nl["RiseTime"] == pytest.approx(lin["RiseTime"], rel=0.2)
+    assert nl["Overshoot"] == pytest.approx(lin["Overshoot"], rel=0.2, abs=2.0)
+
+
+def test_hover_holds_and_impulse_is_rejected(sy250):
+    vehicle, _, result = sy250
+    sim = Simulator(vehicle, gains=result.gains)
+    sim.reset((0, 0, 1.0))
+    sim.set_command(MODE_POSITION, (0.0, 0.0, 1.0, 0.0))
+    sim.step(2000, trace_every=10)
+    dev = np.linalg.norm(sim.trace[:, [T_COL["x"], T_COL["y"], T_COL["z"]]] - [0, 0, 1.0], axis=1)
+    assert dev.max() < 0.01  # 1 cm over 2 s
+    # An angular impulse H about roll = an instantaneous Δp = H/I_xx (added to the roll-rate qvel).
+    # The brief's 0.2 N·m·s gives Δp ≈ 118 rad/s on SY250 (6800 °/s, beyond the 2500 °/s crash check and
+    # the 1 N·m torque limit: the drone tumbles ~2 turns), so the linear claim is checked at 0.02 N·m·s
+    # (Δp ≈ 12 rad/s, torque just saturating).
+    Ixx = sim.geometry.inertia_B[0, 0]
+    sim.data.qvel[3] += 0.02 / Ixx
+    bound = result.loops["pos_y"].metrics["settling_time_s"] + result.loops["att_roll"].metrics["settling_time_s"]
+    n = int(math.ceil(bound / sim.dt)) + 500
+    assert sim.step(n, trace_every=1) == 0
+    roll = sim.trace[:, T_COL["roll"]]
+    t = sim.trace[:, T_COL["t"]] - sim.trace[0, T_COL["t"]]
+    # the roll angle is back within 5 % of its peak (+0.01 rad) after the attitude loop's settling time
+    # plus the y-position loop's (the push also moves the drone sideways, which the position loop undoes)
+    peak = np.abs(roll).max()
+    late = np.abs(roll[t > bound])
+    assert late.max() < 0.05 * peak + 0.01
+
+
+def test_large_step_does_not_wind_up(sy250):
+    vehicle, _, result = sy250
+    sim = Simulator(vehicle, gains=result.gains)
+    sim.reset((0, 0, 3.0))
+    sim.set_command(MODE_POSITION, (10.0, 0.0, 3.0, 0.0))
+    status = sim.step(6000, trace_every=10)
+    assert status == 0
+    x = sim.trace[:, T_COL["x"]]
+    # saturated most of the way (60° tilt / 20 m/s² limits). Measured on SY250: 23.6 % overshoot — from
+    # the deceleration being tilt-limited at ~10 m/s (not integrator windup: Ki is small and clamped);
+    # the bound asserted is 30 % of the step, and the drone settles on the target.
+    assert x.max() < 10.0 * 1.30
+    assert abs(x[-1] - 10.0) < 0.1
+
+
+def test_bad_input_errors(tmp_path):
+    base = load_requirements()
+    from racemj.yamlio import load_yaml
+
+    d = load_yaml(base.source)
+    d["loops"]["rate"]["rise_time_s"] = [0.05, 0.01]
+    with pytest.raises(RacemjError, match="loops.rate.rise_time_s"):
+        requirements_from_dict(d, source="req.yaml")
+    d = load_yaml(base.source)
+    d["loops"]["rate"]["bogus"] = 1
+    with pytest.raises(RacemjError, match="bogus"):
+        requirements_from_dict(d, source="req.yaml")
+    f = tmp_path / "req.yaml"
+    f.write_text("separation_min: 0.5\nloops: {}\n")
+    with pytest.raises(RacemjError, match="req.yaml.*separation_min"):
+        load_requirements(f)
+    from racemj.control.gains import load_gains
+
+    g = tmp_path / "gains.yaml"
+    g.write_text("rate_roll: {kp: -0.1}\n")
+    with pytest.raises(RacemjError, match="rate_roll.kp"):
+        load_gains(g)
+    g.write_text("pos_hz: 300\n")
+    with pytest.raises(RacemjError, match="pos_hz"):
+        Simulator(load_vehicle("SY250"), gains=load_gains(g))
+
+
+def test_cli_json(capsys):
+    from racemj.cli import main
+
+    rc = main(["design", "HS200", "--json"])
+    import json
+
+    out = json.loads(capsys.readouterr().out)
+    assert set(out["loops"]) >= {"rate_roll", "att_roll", "pos_x", "alt"}
+    assert rc == (0 if out["pass"] else 1)
+    for row in out["loops"].values():
+        assert {"rise_time_s", "settling_time_s", "overshoot_pct", "gain_margin_db", "phase_margin_deg",
+                "bandwidth_rad_s", "pass"} <= set(row)
