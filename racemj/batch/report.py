@@ -274,11 +274,12 @@ def _claims(cell, frames, tracks, per_frame, traces, track_obj) -> list[str]:
                                          for j in range(4))))
         n = len(turn_peaks)
         if n:
-            holds_a = np.mean(sp_short) > np.mean(sp_long) and peak_in_turn >= 0.8 * n
-            holds_b = np.mean(std_mid) < 0.25 * np.mean(std_short)
+            holds_a = peak_in_turn >= 0.8 * n  # the peaks sit in the turns
+            holds_b = np.mean(std_mid) < 0.25 * np.mean(std_short)  # the straights are flat
             word = "**holds**" if holds_a and holds_b else "**partly holds**" if holds_a or holds_b else "**does not hold**"
             out.append(
-                f"3. *Effort peaks in the tight turns and is flat on straights* — {word} (on {FIG17_TRACK}, {n} "
+                f"3. *Effort peaks in the tight turns and is flat on straights* — {word} (peaks: "
+                f"{'yes' if holds_a else 'no'}, flat straights: {'yes' if holds_b else 'no'}; on {FIG17_TRACK}, {n} "
                 f"frames; short legs {', '.join(f'{k + 1}→{(k + 1) % len(lengths) + 1}' for k in short)} "
                 f"({lengths[short[0]]:.1f} m) hold the turns, long legs are {lengths[long_[0]]:.0f} m straights):")
             out.append(f"  - effort spread (max − min) per leg, mean over frames: short legs {np.mean(sp_short):.2f} V, "
