@@ -26,7 +26,7 @@ def bench_sweep(jobs: int | None = None) -> dict:
 
     full = expand_runs(["all"], ["all"])
     out = {"jobs": jobs or default_jobs(), "full_15x5_s": _timed(full, jobs)}
-    out["runs"] = {n: _timed(full[:n], jobs) for n in (5, 10, 20)}
+    out["runs"] = {n: _timed(full[:n], jobs) for n in (5, 10, 20, 40)}
     ten = expand_runs(["all"], ["square"])[:10]
     out["laps"] = {laps: _timed(expand_runs([r.airframe for r in ten], ["square"], laps=laps), jobs) for laps in (1, 2)}
     return out
@@ -36,4 +36,9 @@ if __name__ == "__main__":
     r = bench_sweep()
     print(f"full 15 × 5 sweep, 1 lap, {r['jobs']} jobs: {r['full_15x5_s']:.1f} s wall")
     print("runs → wall: " + ", ".join(f"{n}: {s:.1f} s" for n, s in r["runs"].items()))
+    import numpy as np
+
+    n, s = np.array(list(r["runs"])), np.array(list(r["runs"].values()))
+    slope, start = np.polyfit(n, s, 1)  # wall ≈ start-up + runs × per-run cost
+    print(f"  linear fit: {start:.1f} s start-up + {slope:.3f} s per run")
     print("laps (10 runs on square) → wall: " + ", ".join(f"{n}: {s:.1f} s" for n, s in r["laps"].items()))
