@@ -10,12 +10,9 @@ def cmd_bench(args) -> int:
 
     res = bench_step(args.airframe, args.track, steps=args.steps)
     if args.sweep:
-        try:
-            from ..batch.sweep import bench_sweep
-        except ImportError:  # pragma: no cover
-            bench_sweep = None
-        if bench_sweep is not None:
-            res.update({f"sweep_{k}": v for k, v in bench_sweep().items()})
+        from ..batch.bench import bench_sweep
+
+        res.update({f"sweep_{k}": v for k, v in bench_sweep().items()})
     print(json.dumps(res, indent=2) if args.json else format_bench(res))
     return 0
 

@@ -1,6 +1,6 @@
 """Wall time of the full 15 × 5 sweep (one lap each, default jobs) and its scaling with runs and laps.
 
-Run: ``python scripts/bench_sweep.py``; :func:`bench_sweep` is what ``scripts/bench.py`` calls.
+:func:`bench_sweep` is what ``racemj bench --sweep`` (and ``scripts/bench.py --sweep``) calls.
 Each measurement flies into a fresh temporary folder (nothing is skipped) and includes the
 worker start-up, as a user's sweep does.
 """
