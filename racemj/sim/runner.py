@@ -195,7 +195,7 @@ def summarize(sim: Simulator, track: Track, status: ExitStatus) -> EpisodeResult
     splits = tuple(float(x) for x in np.diff(passes))
     segments = []
     for k in range(n):
-        # leg k → k+1 (1-based) ends at waypoint k+1, stored in the row of target index k (0-based) ... see kernel
+        # leg k → k+1 (1-based) is flown with target index k+1 (0-based, mod n): that row holds its metrics
         row = (k + 1) % n
         seg = sim.seg[row]
         split = splits[k] if k < len(splits) else math.nan
