@@ -141,11 +141,86 @@ def test_large_step_does_not_wind_up(sy250):
     status = sim.step(6000, trace_every=10)
     assert status == 0
     x = sim.trace[:, T_COL["x"]]
-    # saturated most of the way (60° tilt / 20 m/s² limits). Measured on SY250: 23.6 % overshoot — from
-    # the deceleration being tilt-limited at ~10 m/s (not integrator windup: Ki is small and clamped);
-    # the bound asserted is 30 % of the step, and the drone settles on the target.
-    assert x.max() < 10.0 * 1.30
+    # A 10 m step is tilt-limited most of the way (55° pilot tilt = 14 m/s²). The x–y loops' output limits
+    # are cut to that acceleration, so the clamp stops the integral while the tilt saturates, and the
+    # integral is bounded at 0.5 m/s². Measured on SY250: 2.0 % overshoot, 7 cm off after 6 s (before
+    # both: 31 % and a 20 cm tail). Bound asserted: 10 % overshoot, within 10 cm after 6 s.
+    assert x.max() < 10.0 * 1.10
     assert abs(x[-1] - 10.0) < 0.1
+
+
+def test_full_impulse_tumbles_and_recovers(sy250):
+    # The brief's 0.2 N·m·s about roll: Δp = H/I_xx ≈ 118 rad/s on SY250. Stopping that with the 1 N·m
+    # torque limit alone takes I Δp / τ ≈ 0.2 s and ~2 turns, so it cannot be "rejected within the
+    # settling time"; what a racer's controller must do is stop the tumble, level out and return.
+    vehicle, _, result = sy250
+    sim = Simulator(vehicle, gains=result.gains)
+    sim.check_exit = False  # the crash check (2500 °/s) would end the episode at the impulse
+    sim.reset((0, 0, 10.0))
+    sim.set_command(MODE_POSITION, (0.0, 0.0, 10.0, 0.0))
+    sim.step(200)
+    Ixx = sim.geometry.inertia_B[0, 0]
+    sim.data.qvel[3] += 0.2 / Ixx
+    assert sim.step(4000, trace_every=1) == 0
+    tr = sim.trace
+    t = tr[:, T_COL["t"]] - tr[0, T_COL["t"]]
+    qx, qy = tr[:, T_COL["qx"]], tr[:, T_COL["qy"]]
+    tilt = np.degrees(np.arccos(np.clip(1 - 2 * (qx ** 2 + qy ** 2), -1, 1)))
+    assert tilt.max() > 170.0  # it really tumbles (inverted at least once)
+    # measured on SY250: level (tilt < 5°) for good after 2.3 s, 3.7 m of height lost, back within 7 cm
+    # of the hover point after 4 s; bounds: level by 3.5 s, less than 6 m lost, within 0.2 m at the end
+    assert t[np.nonzero(tilt > 5.0)[0][-1]] < 3.5
+    assert tr[:, T_COL["z"]].min() > 4.0
+    assert np.linalg.norm(tr[-1, [T_COL["x"], T_COL["y"], T_COL["z"]]] - [0.0, 0.0, 10.0]) < 0.2
+
+
+def test_every_miss_is_explained_and_robustness_holds(sy250):
+    _, _, result = sy250
+    for name, d in result.loops.items():
+        assert len(d.why) == len(d.misses), name
+        for miss, why in zip(d.misses, d.why):
+            assert why.startswith(miss.split(" ", 1)[0]), (miss, why)
+    # From the actuator up (requirements.yaml): rate, attitude and altitude loops meet every requirement;
+    # the x–y loop keeps its margins, separation and effort and misses only Table 3's step-response ranges.
+    for name in ("rate_roll", "rate_pitch", "rate_yaw", "att_roll", "att_pitch", "att_yaw", "alt"):
+        assert result.loops[name].passed, (name, result.loops[name].misses)
+    for name in ("pos_x", "pos_y"):
+        keys = {m.split(" ", 1)[0] for m in result.loops[name].misses}
+        assert keys <= {"rise_time_s", "settling_time_s", "overshoot_pct"}, result.loops[name].misses
+
+
+def test_peak_effort_closed_form():
+    # u(0+) of a unit reference step is the controller's high-frequency gain on the reference path:
+    # Kp + Kd N with the derivative on the error (the kick), Kp with it on the measurement.
+    from dataclasses import replace
+
+    from racemj.analysis.design import closed_loops, loop_metrics
+    from racemj.control.pid import PIDGains
+
+    sim = Simulator(load_vehicle("SY250"))
+    plant = loop_plants(sim).rate_plant(0)
+    g = PIDGains(kp=0.1, ki=0.2, kd=0.002, n=500.0, d_on_measurement=False)
+    L, T, U = closed_loops(g, plant, effort=True)
+    assert loop_metrics(L, T, 0.3, U=U)["peak_effort"] == pytest.approx(0.1 + 0.002 * 500.0, rel=1e-6)
+    L, T, U = closed_loops(replace(g, d_on_measurement=True), plant, effort=True)
+    m = loop_metrics(L, T, 0.3, U=U, step=2.0)
+    assert m["peak_effort"] == pytest.approx(2.0 * 0.1, rel=0.05)  # Kp·step; the integral adds a little later
+
+
+def test_explain_misses_names_the_trade_off():
+    from racemj.analysis.design import explain_misses
+    from racemj.control.pid import PIDGains
+
+    a = PIDGains(kp=1.0, kd=0.1, d_on_measurement=True)
+    b = PIDGains(kp=2.0, kd=0.1, d_on_measurement=True)
+    c = PIDGains(kp=3.0, kd=0.1, d_on_measurement=False)
+    evaluated = [(a, ("rise_time_s 0.5 s > max 0.35 s",), 1.0),
+                 (b, ("gain_margin_db 9 dB < min 14.5 dB",), 0.5),
+                 (c, ("peak_effort 40 > output limit 17 for a 1 m step (it would saturate)",), 5.0)]
+    why = explain_misses(("rise_time_s 0.5 s > max 0.35 s", "settling_time_s 2 s > max 0.62 s"), evaluated)
+    assert "kp=2 " in why[0] and "gain_margin_db" in why[0]  # closest with the derivative on the measurement
+    assert "kp=3 " in why[0] and "peak_effort" in why[0]  # and with it on the error
+    assert why[1].startswith("settling_time_s") and "kp=2 " in why[1]
 
 
 def test_bad_input_errors(tmp_path):
@@ -170,6 +245,10 @@ def test_bad_input_errors(tmp_path):
     g.write_text("rate_roll: {kp: -0.1}\n")
     with pytest.raises(RacemjError, match="rate_roll.kp"):
         load_gains(g)
+    d = load_yaml(base.source)
+    d["loops"]["position"]["design_step"] = -1.0
+    with pytest.raises(RacemjError, match="loops.position.design_step"):
+        requirements_from_dict(d, source="req.yaml")
     g.write_text("pos_hz: 300\n")
     with pytest.raises(RacemjError, match="pos_hz"):
         Simulator(load_vehicle("SY250"), gains=load_gains(g))

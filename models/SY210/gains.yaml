@@ -7,21 +7,21 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.11622035398702639, ki: 0.3579787886661439, kd: 0.002557023451410186, n: 500.0, out_min: -1.0, out_max: 1.0,
+rate_roll: {kp: 0.3309997367973572, ki: 2.9036763225585553, kd: 0.007282494506047726, n: 500.0, out_min: -1.0, out_max: 1.0,
   i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.14461268536648617, ki: 0.4454320792985347, kd: 0.003181697655944034, n: 500.0, out_min: -1.0, out_max: 1.0,
+rate_pitch: {kp: 0.41186211495457403, ki: 3.6130369254179873, kd: 0.009061589046646728, n: 500.0, out_min: -1.0, out_max: 1.0,
   i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 rate_yaw: {kp: 0.11670001402176275, ki: 0.5754929271182941, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-att_roll: {kp: 9.864848297321881, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_roll: {kp: 10.574177521161305, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-att_pitch: {kp: 9.864848297321881, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_pitch: {kp: 10.574177521161305, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-att_yaw: {kp: 60.0, ki: 0.0, kd: 0.0, n: 100.0, out_min: -6.0, out_max: 6.0, i_limit: 1.0, d_on_measurement: true, anti_windup: clamp,
-  kb: 0.0}
-pos_x: {kp: 12.050295595655538, ki: 1.0457709153547972, kd: 4.512759638697574, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 2.0,
+att_yaw: {kp: 29.963282511621077, ki: 0.0, kd: 0.0, n: 100.0, out_min: -6.0, out_max: 6.0, i_limit: 1.0, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+pos_x: {kp: 5.7004106812119915, ki: 0.34025085597051774, kd: 2.6263086117717602, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-pos_y: {kp: 12.050295595655538, ki: 1.0457709153547972, kd: 4.512759638697574, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 2.0,
+pos_y: {kp: 5.7004106812119915, ki: 0.34025085597051774, kd: 2.6263086117717602, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 alt: {kp: 10.137582944640865, ki: 0.8069407350096531, kd: 4.457539968580886, n: 40.0, out_min: -15.0, out_max: 15.0, i_limit: 3.0,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}

@@ -33,13 +33,16 @@ from .linearize import LoopPlants, loop_plants
 from .requirements import Requirements, load_requirements
 
 METRIC_KEYS = ("rise_time_s", "settling_time_s", "overshoot_pct", "peak_time_s", "gain_margin_db",
-               "phase_margin_deg", "bandwidth_rad_s")
+               "phase_margin_deg", "bandwidth_rad_s", "peak_effort")
+"""Metrics per loop; ``peak_effort`` is the peak |controller output| for the requirement's ``design_step``
+(N·m for rate loops, rad/s for attitude, m/s² for position and altitude)."""
 _INNER_OF = {"att_roll": "rate_roll", "att_pitch": "rate_pitch", "att_yaw": "rate_yaw",
              "pos_x": "att_pitch", "pos_y": "att_roll"}
 _MARGIN_BUFFER_DB = 2.0
 _MARGIN_BUFFER_DEG = 5.0
 _RATE_N = 500.0  # rate-loop derivative filter, rad/s (N dt = 0.5 at 1 kHz: the filter's lag stays small at crossover)
 _POS_N = 60.0
+_HARD = 10.0  # weight of robustness violations against step-response violations in the search
 
 
 @dataclass(frozen=True)
@@ -51,6 +54,9 @@ class LoopDesign:
         plant: plant P(s).  open_loop: L = C P.  closed_loop: reference → output T(s).
         metrics: dict of :data:`METRIC_KEYS` (s, %, dB, deg, rad/s; inf margin = no crossing).
         misses: one reason per unmet requirement (empty: pass).
+        why: per miss, what meeting it would cost: the closest candidate of the search that meets that
+            requirement and the requirements it misses instead (see :func:`explain_misses`).
+        effort_limit: the bound on ``peak_effort`` (the loop's output limit; tilt-limited for x–y).
     """
 
     name: str
@@ -60,6 +66,8 @@ class LoopDesign:
     closed_loop: object
     metrics: dict
     misses: tuple[str, ...]
+    why: tuple[str, ...] = ()
+    effort_limit: float = math.inf
 
     @property
     def passed(self) -> bool:
@@ -87,6 +95,8 @@ class DesignResult:
             row = {k: _json_number(v) for k, v in d.metrics.items()}
             row["pass"] = d.passed
             row["misses"] = list(d.misses)
+            row["why"] = list(d.why)
+            row["effort_limit"] = _json_number(d.effort_limit)
             loops[name] = row
         return {"airframe": self.airframe, "pass": self.passed, "loops": loops, "gains": gains_to_dict(self.gains)}
 
@@ -97,8 +107,12 @@ def _json_number(x: float):
 
 
 # -- evaluation -----------------------------------------------------------------------------------------------
-def closed_loops(gains: PIDGains, plant):
-    """``(L, T)``: open loop C·P and the reference → output closed loop (derivative on measurement aware)."""
+def closed_loops(gains: PIDGains, plant, effort: bool = False):
+    """``(L, T)``: open loop C·P and the reference → output closed loop (derivative on measurement aware).
+
+    With ``effort`` also the reference → controller output ``U = C_ref − C·T`` (``u = C_ref r − C y``),
+    returned third.
+    """
     import control
 
     from ..control.pid import pid_tf
@@ -110,11 +124,17 @@ def closed_loops(gains: PIDGains, plant):
     else:
         C_ref = C
     T = control.minreal(C_ref * plant / (1 + L), verbose=False)
-    return L, T
+    if not effort:
+        return L, T
+    U = control.minreal(C_ref - C * T, verbose=False)
+    return L, T, U
 
 
-def loop_metrics(L, T, t_final: float, n_points: int = 500) -> dict:
-    """Step, margin and bandwidth metrics of a loop (see :data:`METRIC_KEYS`); NaN where unstable."""
+def loop_metrics(L, T, t_final: float, n_points: int = 500, U=None, step: float = 1.0) -> dict:
+    """Step, margin and bandwidth metrics of a loop (see :data:`METRIC_KEYS`); NaN where unstable.
+
+    ``U`` (reference → controller output) gives ``peak_effort`` for a reference step of size ``step``.
+    """
     import control
 
     out = dict.fromkeys(METRIC_KEYS, math.nan)
@@ -130,10 +150,14 @@ def loop_metrics(L, T, t_final: float, n_points: int = 500) -> dict:
                gain_margin_db=float(20 * math.log10(gm)) if gm and math.isfinite(gm) and gm > 0 else math.inf,
                phase_margin_deg=float(pm) if math.isfinite(pm) else math.inf,
                bandwidth_rad_s=float(control.bandwidth(T)))
+    if U is not None:
+        u = control.step_response(U, t)
+        out["peak_effort"] = float(np.max(np.abs(np.squeeze(u.outputs)))) * step
     return out
 
 
-def check_metrics(metrics: dict, req, inner_bw: float | None, separation: float) -> tuple[str, ...]:
+def check_metrics(metrics: dict, req, inner_bw: float | None, separation: float,
+                  effort_limit: float = math.inf) -> tuple[str, ...]:
     """Reasons why ``metrics`` miss ``req`` (a :class:`~racemj.analysis.requirements.LoopRequirements`)."""
     if any(math.isnan(metrics[k]) for k in ("rise_time_s", "bandwidth_rad_s")):
         return ("closed loop unstable",)
@@ -152,10 +176,14 @@ def check_metrics(metrics: dict, req, inner_bw: float | None, separation: float)
     if inner_bw is not None and metrics["bandwidth_rad_s"] * separation > inner_bw:
         misses.append(f"bandwidth_rad_s {metrics['bandwidth_rad_s']:.3g} rad/s > inner loop's {inner_bw:.3g} rad/s"
                       f" / separation {separation:g}")
+    effort = metrics.get("peak_effort", math.nan)
+    if math.isfinite(effort_limit) and not effort <= effort_limit:
+        misses.append(f"peak_effort {effort:.3g} > output limit {effort_limit:.3g} for a {req.design_step:g} "
+                      f"{req.step_unit} step (it would saturate)")
     return tuple(misses)
 
 
-def _violation(metrics: dict, req, inner_bw, separation) -> float:
+def _violation(metrics: dict, req, inner_bw, separation, effort_limit: float = math.inf) -> float:
     """Normalised sum of requirement violations (0 when all are met; large when unstable)."""
     if any(math.isnan(metrics[k]) for k in ("rise_time_s", "bandwidth_rad_s")):
         return 1e9
@@ -165,10 +193,15 @@ def _violation(metrics: dict, req, inner_bw, separation) -> float:
         x = metrics[key]
         scale = hi if math.isfinite(hi) else max(lo, 1.0)
         v += max(lo - x, 0.0) / scale + (max(x - hi, 0.0) / scale if math.isfinite(hi) else 0.0)
-    v += max(req.gain_margin_db - metrics["gain_margin_db"], 0.0) / 6.0
-    v += max(req.phase_margin_deg - metrics["phase_margin_deg"], 0.0) / 45.0
+    # robustness (margins, bandwidth separation, no saturation) weighs 10x the step-response ranges: when
+    # not everything can be met, the design kept is a robust one that misses on speed, not the reverse
+    v += _HARD * max(req.gain_margin_db - metrics["gain_margin_db"], 0.0) / 6.0
+    v += _HARD * max(req.phase_margin_deg - metrics["phase_margin_deg"], 0.0) / 45.0
     if inner_bw is not None:
-        v += max(metrics["bandwidth_rad_s"] * separation / inner_bw - 1.0, 0.0)
+        v += _HARD * max(metrics["bandwidth_rad_s"] * separation / inner_bw - 1.0, 0.0)
+    effort = metrics.get("peak_effort", math.nan)
+    if math.isfinite(effort_limit):
+        v += _HARD * (max(effort / effort_limit - 1.0, 0.0) if math.isfinite(effort) else 1.0)
     return v
 
 
@@ -181,15 +214,56 @@ def _centre_distance(metrics: dict, req) -> float:
     return d
 
 
-def _choose(name, candidates, plant, req, inner_bw, separation, t_final, prefer_fast: bool) -> LoopDesign:
+def _miss_key(miss: str) -> str:
+    return miss.split(" ", 1)[0]
+
+
+def gains_text(g: PIDGains) -> str:
+    """Short description of a loop's gains (kp, ki, kd, N and where the derivative acts)."""
+    if g.kd == 0.0:
+        return f"kp={g.kp:.3g} ki={g.ki:.3g} kd=0"
+    mode = "D on measurement" if g.d_on_measurement else "D on error"
+    return f"kp={g.kp:.3g} ki={g.ki:.3g} kd={g.kd:.3g} N={g.n:g}, {mode}"
+
+
+def explain_misses(misses, evaluated) -> tuple[str, ...]:
+    """For each miss, the closest candidate of the search meeting that requirement and what it misses.
+
+    ``evaluated`` is a list of ``(gains, misses, violation)`` of every candidate tried. When the search
+    holds candidates with the derivative on the error and on the measurement, the closest of each kind is
+    named (the kind decides whether a reference step kicks the output).
+    """
+    out = []
+    for miss in misses:
+        key = _miss_key(miss)
+        meeting = [e for e in evaluated
+                   if key not in {_miss_key(m) for m in e[1]} and "closed loop unstable" not in e[1]]
+        if not meeting:
+            out.append(f"{key}: no candidate of the search meets it")
+            continue
+        parts = []
+        for d_on_meas in (True, False):
+            kind = [e for e in meeting if e[0].d_on_measurement == d_on_meas]
+            if kind:
+                g, m, _ = min(kind, key=lambda e: e[2])
+                parts.append(f"{gains_text(g)} meets it but misses " + "; ".join(m))
+        out.append(f"{key}: " + " | ".join(parts))
+    return tuple(out)
+
+
+def _choose(name, candidates, plant, req, inner_bw, separation, t_final, prefer_fast: bool,
+            effort_limit: float = math.inf) -> LoopDesign:
     best = None
     best_key = None
+    evaluated = []
     for g in candidates:
-        L, T = closed_loops(g, plant)
-        m = loop_metrics(L, T, t_final)
-        misses = check_metrics(m, req, inner_bw, separation)
+        L, T, U = closed_loops(g, plant, effort=True)
+        m = loop_metrics(L, T, t_final, U=U, step=req.design_step)
+        misses = check_metrics(m, req, inner_bw, separation, effort_limit)
+        violation = _violation(m, req, inner_bw, separation, effort_limit)
+        evaluated.append((g, misses, violation))
         if misses:
-            key = (1, _violation(m, req, inner_bw, separation))
+            key = (1, violation)
         elif prefer_fast:
             buffered = (m["gain_margin_db"] >= req.gain_margin_db + _MARGIN_BUFFER_DB
                         and m["phase_margin_deg"] >= req.phase_margin_deg + _MARGIN_BUFFER_DEG)
@@ -198,8 +272,22 @@ def _choose(name, candidates, plant, req, inner_bw, separation, t_final, prefer_
             key = (0, _centre_distance(m, req))
         if best_key is None or key < best_key:
             best_key = key
-            best = LoopDesign(name=name, gains=g, plant=plant, open_loop=L, closed_loop=T, metrics=m, misses=misses)
+            best = LoopDesign(name=name, gains=g, plant=plant, open_loop=L, closed_loop=T, metrics=m, misses=misses,
+                              effort_limit=effort_limit)
+    if best.misses:
+        best = replace(best, why=explain_misses(best.misses, evaluated))
     return best
+
+
+def effort_limit(name: str, gains: CascadeGains) -> float:
+    """Bound on a loop's linear output: its output limits, and for x–y position also g·tan(max_tilt), m/s²."""
+    g = gains.loop(name)
+    limit = min(-g.out_min, g.out_max)
+    if name in ("pos_x", "pos_y"):
+        from ..conventions import GRAVITY
+
+        limit = min(limit, GRAVITY * math.tan(gains.max_tilt))
+    return float(limit)
 
 
 # -- the design ---------------------------------------------------------------------------------------------
@@ -208,12 +296,15 @@ def _rate_candidates(name: str, base: PIDGains, inertia: float, tau: float, rati
         kp = inertia * wc
         for r in ratios:
             for k_int in (10.0, 30.0):
-                yield replace(base, kp=float(kp), ki=float(kp * wc / k_int), kd=float(kp * r * tau), n=_RATE_N,
-                              loop=name)
+                # derivative on the measurement (no kick from reference steps) or on the error (the
+                # setpoint derivative acts as a feedforward: fast, but a step kicks the output by ~Kd·N)
+                for d_on_meas in ((True, False) if r > 0.0 else (True,)):
+                    yield replace(base, kp=float(kp), ki=float(kp * wc / k_int), kd=float(kp * r * tau), n=_RATE_N,
+                                  d_on_measurement=d_on_meas, loop=name)
 
 
 def _attitude_candidates(name: str, base: PIDGains):
-    for kp in np.geomspace(4.0, 60.0, 16):
+    for kp in np.geomspace(4.0, 60.0, 40):
         yield replace(base, kp=float(kp), ki=0.0, kd=0.0, loop=name)
 
 
@@ -224,12 +315,21 @@ def _second_order_candidates(name: str, base: PIDGains, wn_range, zetas, n: floa
             yield replace(base, kp=float(kp), ki=float(kp * wn * ki_ratio), kd=float(2.0 * zeta * wn), n=n, loop=name)
 
 
-def _scaled(design: LoopDesign, name: str, factor: float, plant) -> LoopDesign:
-    """The same loop shape for a plant that differs only by a gain 1/factor (pitch vs roll inertia)."""
+def _scaled(design: LoopDesign, name: str, factor: float, plant, req, inner_bw, separation,
+            limit: float) -> LoopDesign:
+    """The same loop shape for a plant that differs only by a gain 1/factor (pitch vs roll inertia).
+
+    Step metrics and margins are the original's (the loop transfer functions are identical); the
+    effort scales by ``factor`` and is checked again, as is the bandwidth separation from the inner loop.
+    """
     g = design.gains
     gains = replace(g, kp=g.kp * factor, ki=g.ki * factor, kd=g.kd * factor, loop=name)
     L, T = closed_loops(gains, plant)
-    return replace(design, name=name, gains=gains, plant=plant, open_loop=L, closed_loop=T)
+    m = dict(design.metrics, peak_effort=design.metrics["peak_effort"] * factor)
+    misses = check_metrics(m, req, inner_bw, separation, limit)
+    why = tuple(f"{w} (from the {design.name} search, gains x{factor:.3g})" for w in design.why) if misses else ()
+    return replace(design, name=name, gains=gains, plant=plant, open_loop=L, closed_loop=T, metrics=m,
+                   misses=misses, why=why, effort_limit=limit)
 
 
 def design_airframe(vehicle, requirements: Requirements | None = None, *, sim=None,
@@ -256,29 +356,44 @@ def design_airframe(vehicle, requirements: Requirements | None = None, *, sim=No
     sep = req.separation_min
     tau = plants.tau_motor
     loops: dict[str, LoopDesign] = {}
+
+    def lim(name):
+        return effort_limit(name, base)
+
+    def bw(name):
+        return loops[name].metrics["bandwidth_rad_s"]
+
+    # pitch is roll scaled by I_yy/I_xx, torques included: the roll search keeps the effort of both in limits
+    pitch_factor = plants.inertia[1] / plants.inertia[0]
+
     loops["rate_roll"] = _choose("rate_roll", _rate_candidates("rate_roll", base.rate_roll, plants.inertia[0], tau,
                                                                (0.5, 0.75, 1.0)),
-                                 plants.rate_plant(0), req.of("rate_roll"), None, sep, 0.3, prefer_fast=True)
-    loops["rate_pitch"] = _scaled(loops["rate_roll"], "rate_pitch", plants.inertia[1] / plants.inertia[0],
-                                  plants.rate_plant(1))
+                                 plants.rate_plant(0), req.of("rate_roll"), None, sep, 0.3, prefer_fast=True,
+                                 effort_limit=lim("rate_roll") / max(1.0, pitch_factor))
+    loops["rate_pitch"] = _scaled(loops["rate_roll"], "rate_pitch", pitch_factor,
+                                  plants.rate_plant(1), req.of("rate_pitch"), None, sep, lim("rate_pitch"))
     # yaw: the frame feels the motor torque directly (lead in the plant), so little derivative is needed
     loops["rate_yaw"] = _choose("rate_yaw", _rate_candidates("rate_yaw", base.rate_yaw, plants.inertia[2], tau,
                                                              (0.0, 0.25)),
-                                plants.rate_plant(2), req.of("rate_yaw"), None, sep, 0.3, prefer_fast=True)
+                                plants.rate_plant(2), req.of("rate_yaw"), None, sep, 0.3, prefer_fast=True,
+                                effort_limit=lim("rate_yaw"))
     for name in ("att_roll", "att_yaw"):
-        inner = loops[_INNER_OF[name]]
+        inner = _INNER_OF[name]
         loops[name] = _choose(name, _attitude_candidates(name, base.loop(name)),
-                              plants.attitude_plant(inner.closed_loop), req.of(name),
-                              inner.metrics["bandwidth_rad_s"], sep, 1.0, prefer_fast=True)
-    loops["att_pitch"] = _scaled(loops["att_roll"], "att_pitch", 1.0, plants.attitude_plant(loops["rate_pitch"].closed_loop))
-    loops["pos_x"] = _choose("pos_x", _second_order_candidates("pos_x", base.pos_x, (3.0, 20.0),
-                                                               (0.45, 0.55, 0.65, 0.75), _POS_N, 1.0 / 40.0),
+                              plants.attitude_plant(loops[inner].closed_loop), req.of(name),
+                              bw(inner), sep, 1.0, prefer_fast=True, effort_limit=lim(name))
+    loops["att_pitch"] = _scaled(loops["att_roll"], "att_pitch", 1.0, plants.attitude_plant(loops["rate_pitch"].closed_loop),
+                                 req.of("att_pitch"), bw("rate_pitch"), sep, lim("att_pitch"))
+    loops["pos_x"] = _choose("pos_x", _second_order_candidates("pos_x", base.pos_x, (2.0, 20.0),
+                                                               (0.45, 0.55, 0.65, 0.75, 0.9), _POS_N, 1.0 / 40.0),
                              plants.position_plant(loops["att_pitch"].closed_loop), req.of("pos_x"),
-                             loops["att_pitch"].metrics["bandwidth_rad_s"], sep, 2.0, prefer_fast=False)
-    loops["pos_y"] = _scaled(loops["pos_x"], "pos_y", 1.0, plants.position_plant(loops["att_roll"].closed_loop))
+                             bw("att_pitch"), sep, 2.0, prefer_fast=False, effort_limit=lim("pos_x"))
+    loops["pos_y"] = _scaled(loops["pos_x"], "pos_y", 1.0, plants.position_plant(loops["att_roll"].closed_loop),
+                             req.of("pos_y"), bw("att_roll"), sep, lim("pos_y"))
     loops["alt"] = _choose("alt", _second_order_candidates("alt", base.alt, (2.0, 15.0), (0.6, 0.7, 0.8, 0.9),
                                                            40.0, 1.0 / 40.0),
-                           plants.altitude_plant(), req.of("alt"), None, sep, 4.0, prefer_fast=False)
+                           plants.altitude_plant(), req.of("alt"), None, sep, 4.0, prefer_fast=False,
+                           effort_limit=lim("alt"))
     gains = replace(base, **{name: loops[name].gains for name in LOOP_NAMES})
     ordered = {name: loops[name] for name in LOOP_NAMES}
     return DesignResult(airframe=vehicle.name, gains=gains, loops=ordered, plants=plants, requirements=req)
@@ -363,4 +478,4 @@ def write_design_plots(result: DesignResult, out_dir) -> list:
 
 
 __all__ = ["DesignResult", "LoopDesign", "METRIC_KEYS", "check_metrics", "closed_loops", "design_airframe",
-           "loop_metrics", "save_tuned_gains", "write_design_plots"]
+           "effort_limit", "explain_misses", "gains_text", "loop_metrics", "save_tuned_gains", "write_design_plots"]

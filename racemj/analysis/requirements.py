@@ -19,7 +19,7 @@ DEFAULT_REQUIREMENTS_FILE = Path(__file__).with_name("requirements.yaml")
 GROUPS = ("rate", "attitude", "position", "altitude")
 """Loop groups; a cascade loop belongs to one (see :func:`group_of`)."""
 _RANGE_KEYS = ("rise_time_s", "settling_time_s", "overshoot_pct")
-_LOOP_KEYS = _RANGE_KEYS + ("gain_margin_db_min", "phase_margin_deg_min")
+_LOOP_KEYS = ("design_step",) + _RANGE_KEYS + ("gain_margin_db_min", "phase_margin_deg_min")
 
 
 def group_of(loop: str) -> str:
@@ -36,6 +36,8 @@ class LoopRequirements:
         rise_time: 10–90 % rise time range, s.  settling_time: 2 % settling time range, s.
         overshoot: overshoot range, % of the step.  gain_margin_db: minimum gain margin, dB.
         phase_margin_deg: minimum phase margin, deg.
+        design_step: reference step (rad/s, rad, m or m by group) for which the controller output must
+            stay within its limits, so that the linear design is what flies.
     """
 
     rise_time: tuple[float, float]
@@ -43,6 +45,12 @@ class LoopRequirements:
     overshoot: tuple[float, float]
     gain_margin_db: float
     phase_margin_deg: float
+    design_step: float = 1.0
+    step_unit: str = ""
+
+
+STEP_UNITS = {"rate": "rad/s", "attitude": "rad", "position": "m", "altitude": "m"}
+"""Unit of ``design_step`` per group (the loop's reference)."""
 
 
 @dataclass(frozen=True)
@@ -101,7 +109,9 @@ def requirements_from_dict(d: Any, source: Any = None) -> Requirements:
         loops[group] = LoopRequirements(
             rise_time=rise, settling_time=settle, overshoot=over,
             gain_margin_db=number(g["gain_margin_db_min"], source, f"{key}.gain_margin_db_min", nonneg=True),
-            phase_margin_deg=number(g["phase_margin_deg_min"], source, f"{key}.phase_margin_deg_min", nonneg=True))
+            phase_margin_deg=number(g["phase_margin_deg_min"], source, f"{key}.phase_margin_deg_min", nonneg=True),
+            design_step=number(g["design_step"], source, f"{key}.design_step", positive=True),
+            step_unit=STEP_UNITS[group])
     return Requirements(loops=loops, separation_min=sep, source=str(source) if source is not None else "defaults")
 
 
@@ -111,5 +121,5 @@ def load_requirements(path: str | Path | None = None) -> Requirements:
     return requirements_from_dict(load_yaml(path), source=path)
 
 
-__all__ = ["DEFAULT_REQUIREMENTS_FILE", "GROUPS", "LoopRequirements", "Requirements", "group_of",
+__all__ = ["DEFAULT_REQUIREMENTS_FILE", "GROUPS", "STEP_UNITS", "LoopRequirements", "Requirements", "group_of",
            "load_requirements", "requirements_from_dict"]

@@ -8,6 +8,9 @@ import math
 _HELP = """Tune every PID loop of an airframe's cascade (rate -> attitude -> x-y position, altitude) on
 its hover plants with python-control, and report per loop: rise time, settling time, overshoot,
 peak time, gain margin, phase margin and closed-loop bandwidth, each against its requirement.
+peak controller effort for the requirement's design step (it must not saturate), each against its
+requirement. For every miss it names the closest candidate of the search that meets that requirement
+and what that candidate misses instead (the trade-off that blocks it).
 Requirements: racemj/analysis/requirements.yaml (x-y position = the paper's Table 3), or --requirements.
 Exit status 0 when every loop of every airframe passes, 1 when some loop misses, 2 on bad input."""
 
@@ -34,23 +37,27 @@ def _range(lo, hi, unit) -> str:
 
 
 def format_table(result) -> str:
-    """A plain-text table per loop: metric, value, requirement, pass/fail."""
+    """A plain-text table per loop: metric, value, requirement, pass/fail, and why each miss is a trade-off."""
+    from ..analysis.design import gains_text
+
     lines = [f"{result.airframe}: {'all loops pass' if result.passed else 'some loops miss'}"]
     for name, d in result.loops.items():
         req = result.requirements.of(name)
         m = d.metrics
-        lines.append(f"  {name:<10} kp={d.gains.kp:.4g} ki={d.gains.ki:.4g} kd={d.gains.kd:.4g}  "
-                     f"{'PASS' if d.passed else 'FAIL'}")
+        lines.append(f"  {name:<10} {gains_text(d.gains)}  {'PASS' if d.passed else 'FAIL'}")
         rows = [("rise_time_s", _range(*req.rise_time, "s")), ("settling_time_s", _range(*req.settling_time, "s")),
                 ("overshoot_pct", _range(*req.overshoot, "%")), ("peak_time_s", ""),
                 ("gain_margin_db", f">= {req.gain_margin_db:g} dB"),
-                ("phase_margin_deg", f">= {req.phase_margin_deg:g} deg"), ("bandwidth_rad_s", "")]
+                ("phase_margin_deg", f">= {req.phase_margin_deg:g} deg"), ("bandwidth_rad_s", ""),
+                ("peak_effort", f"<= {d.effort_limit:.3g} ({req.design_step:g} {req.step_unit})")]
         for key, want in rows:
             bad = any(miss.startswith(key) for miss in d.misses)
             lines.append(f"      {key:<17} {_fmt(m[key]):>9}   {want:<16} {'fail' if bad else ('ok' if want else '')}")
         for miss in d.misses:
             if miss.startswith("bandwidth") or miss.startswith("closed"):
                 lines.append(f"      miss: {miss}")
+        for why in d.why:
+            lines.append(f"      why:  {why}")
     return "\n".join(lines)
 
 

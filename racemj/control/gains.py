@@ -145,6 +145,8 @@ def _pid(loop: str, kp: float, ki: float, kd: float, n: float, limit: float, i_l
 # position 3.6 rad/s, 44°, 16 dB; altitude 4.6 rad/s, 45°, 19 dB — each loop 3–4× slower than the
 # one inside it. The x–y loop is slower than the paper's Table 3 asks (rise 0.12–0.35 s is met,
 # settling 0.42–0.62 s is not); per-airframe tuning with python-control is expected to replace these.
+# The x–y integral is bounded at 0.5 m/s² (~3° of tilt): enough to trim a steady push, small enough that
+# what it gathers during a long transient (when the output is not saturated) does not leave a slow tail.
 DEFAULT_GAINS = CascadeGains(
     rate_roll=_pid("rate_roll", 0.12, 1.0, 0.0025, 200.0, limit=1.0, i_limit=0.2),    # N·m per rad/s
     rate_pitch=_pid("rate_pitch", 0.12, 1.0, 0.0025, 200.0, limit=1.0, i_limit=0.2),
@@ -152,8 +154,8 @@ DEFAULT_GAINS = CascadeGains(
     att_roll=_pid("att_roll", 10.0, 0.0, 0.0, 100.0, limit=12.0, i_limit=1.0),        # rad/s per rad
     att_pitch=_pid("att_pitch", 10.0, 0.0, 0.0, 100.0, limit=12.0, i_limit=1.0),
     att_yaw=_pid("att_yaw", 6.0, 0.0, 0.0, 100.0, limit=6.0, i_limit=1.0),
-    pos_x=_pid("pos_x", 5.0, 0.2, 3.5, 60.0, limit=20.0, i_limit=2.0),               # m/s² per m
-    pos_y=_pid("pos_y", 5.0, 0.2, 3.5, 60.0, limit=20.0, i_limit=2.0),
+    pos_x=_pid("pos_x", 5.0, 0.2, 3.5, 60.0, limit=20.0, i_limit=0.5),               # m/s² per m
+    pos_y=_pid("pos_y", 5.0, 0.2, 3.5, 60.0, limit=20.0, i_limit=0.5),
     alt=_pid("alt", 10.0, 1.0, 4.0, 40.0, limit=15.0, i_limit=3.0),
 )
 """Default cascade gains (rate → N·m, attitude → rad/s, position and altitude → m/s²)."""

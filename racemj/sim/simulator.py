@@ -16,8 +16,8 @@ import numpy as np
 
 from ..airframe.mass import assembly_mass
 from ..control.allocation import allocation_matrix, mixer_matrix
-from ..control.gains import DEFAULT_GAINS, CascadeGains, load_gains
-from ..control.pid import PID_STATE_SIZE
+from ..control.gains import DEFAULT_GAINS, POS_X, POS_Y, CascadeGains, load_gains
+from ..control.pid import OUT_MAX, OUT_MIN, PID_STATE_SIZE
 from ..conventions import AIR_DENSITY, GRAVITY
 from ..errors import RacemjError
 from ..guidance.params import PilotParams, default_pilot
@@ -139,6 +139,12 @@ class Simulator:
         self.mode = MODE_THROTTLE
         self.pid = np.zeros((self.gains.as_array().shape[0], PID_STATE_SIZE))
         self.gain_rows = self.gains.as_array()
+        # the x–y position loops' acceleration is cut by the tilt limit after the PID; tighten their output
+        # limits to that acceleration so the anti-windup clamp sees the saturation that really happens
+        a_tilt = GRAVITY * math.tan(min(self.gains.max_tilt, self.pilot.max_tilt))
+        for row in (POS_X, POS_Y):
+            self.gain_rows[row, OUT_MIN] = max(self.gain_rows[row, OUT_MIN], -a_tilt)
+            self.gain_rows[row, OUT_MAX] = min(self.gain_rows[row, OUT_MAX], a_tilt)
         self.pilot_p = self.pilot.as_array()
         self.pilot_out = np.zeros(OUT_SIZE)
         self._set_track(track)
