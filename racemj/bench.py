@@ -1,11 +1,14 @@
-"""Benchmarks (never timed tests): bare ``mj_step`` vs the compiled stack, real-time factor, sweep wall time.
+"""Benchmarks (never timed tests): bare ``mj_step`` vs the compiled stack, real-time factor, the cost of
+observers (rerun logging) per lap, sweep wall time.
 
 All numbers of one report come from one process on one machine, so their ratios are meaningful.
 """
 
 from __future__ import annotations
 
+import tempfile
 import time
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -83,6 +86,70 @@ def bench_step(airframe: str = "SY250", track: str = "square", steps: int = 200_
     return out
 
 
+class _NoopObserver:
+    """An observer that does nothing: isolates the runner's own per-chunk cost of having an observer."""
+
+    def on_reset(self, sim) -> None:
+        pass
+
+    def on_chunk(self, sim, trace) -> None:
+        pass
+
+    def on_end(self, sim, result) -> None:
+        pass
+
+
+class _ChunkCounter(_NoopObserver):
+    def __init__(self) -> None:
+        self.chunks = 0
+
+    def on_chunk(self, sim, trace) -> None:
+        self.chunks += 1
+
+
+def bench_observers(airframe: str = "SY250", track: str = "square", repeats: int = 7) -> dict:
+    """Best-of-``repeats`` wall time of one ``fly`` lap with no observer, a no-op observer and a
+    :class:`~racemj.viz.RerunObserver` recording to a temporary ``.rrd``.
+
+    Why "off" costs nothing: :func:`racemj.sim.runner.fly` advances the simulator in chunks of
+    ``chunk_s`` (0.5 s = 500 steps) by one call of the compiled ``kernel.run_steps`` each, which loops
+    over the steps (controller, propulsion, ``mj_step``, metrics) without returning to Python. The
+    chunk length does not depend on the observers; between chunks the runner loops over the
+    ``observers`` tuple, which is empty when logging is off: no call, no Python per step, so a lap
+    with no observer runs the same compiled chunks back to back as one with observers (22 for SY250
+    on square), minus the hooks; what remains per chunk (the call, a copy of its trace rows) is paid
+    either way. The variants are interleaved so that drift in the machine's speed hits them alike.
+    """
+    from .sim.runner import fly
+    from .viz import RerunObserver
+
+    vehicle, trk = load_vehicle(airframe), load_track(track)
+    sim = Simulator(vehicle, track=trk)
+    counter = _ChunkCounter()
+    fly(vehicle, trk, sim=sim, observers=(counter,))  # warm-up (numba caches, MuJoCo buffers); counts chunks
+    best = {"none": np.inf, "noop": np.inf, "rerun": np.inf}
+    with tempfile.TemporaryDirectory() as tmp:
+        rrd = Path(tmp) / "lap.rrd"
+        makers = {"none": lambda: (), "noop": lambda: (_NoopObserver(),),
+                  "rerun": lambda: (RerunObserver(save=rrd),)}
+        makers["rerun"]()  # warm-up of rerun itself (import, first recording stream)
+        for _ in range(repeats):
+            for name, make in makers.items():
+                t0 = time.perf_counter()
+                episode = fly(vehicle, trk, sim=sim, observers=make())  # the observer's set-up counts too
+                best[name] = min(best[name], time.perf_counter() - t0)
+        rrd_bytes = rrd.stat().st_size
+    sim_s = episode.result.sim_time_s
+    out = {"lap_sim_time_s": sim_s, "lap_repeats": repeats, "lap_chunks": counter.chunks}
+    for name in best:
+        out[f"lap_wall_s_{name}"] = best[name]
+        out[f"lap_sim_per_wall_{name}"] = sim_s / best[name]
+    out["overhead_noop_observer"] = best["noop"] / best["none"] - 1.0
+    out["overhead_rerun_observer"] = best["rerun"] / best["none"] - 1.0
+    out["rrd_bytes"] = rrd_bytes
+    return out
+
+
 def format_bench(res: dict) -> str:
     lines = [f"racemj benchmark — {res['airframe']} on {res['track']}, {res['steps']} steps, best of 3"]
     for key in ("bare_mj_step_python_loop", "bare_mj_step_compiled_loop", "open_loop_propulsion", "full_stack"):
@@ -90,6 +157,16 @@ def format_bench(res: dict) -> str:
     lines.append(f"  full stack / bare mj_step     {res['ratio_full_to_bare']:.2f}")
     lines.append(f"  open loop / bare mj_step      {res['ratio_open_loop_to_bare']:.2f}")
     lines.append(f"  real-time factor              {res['real_time_factor']:.0f}×")
+    if "lap_wall_s_none" in res:
+        lines.append(f"  one lap ({res['lap_sim_time_s']:.2f} s simulated, {res['lap_chunks']} compiled chunks), "
+                     f"best of {res['lap_repeats']}:")
+        for name, label in (("none", "no observer"), ("noop", "no-op observer"), ("rerun", "rerun .rrd")):
+            extra = ""
+            if name != "none":
+                extra = f"  {100 * res[f'overhead_{name}_observer']:+.1f} %"
+            lines.append(f"    {label:<26} {res[f'lap_wall_s_{name}'] * 1e3:8.1f} ms  "
+                         f"{res[f'lap_sim_per_wall_{name}']:6.0f} sim-s/s{extra}")
+        lines.append(f"    .rrd size                  {res['rrd_bytes'] / 1e6:8.2f} MB")
     for key, value in res.items():
         if key.startswith("sweep"):
             lines.append(f"  {key:<28} {value}")

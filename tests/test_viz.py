@@ -7,18 +7,18 @@ os.environ.setdefault("MUJOCO_GL", "egl")  # headless rendering; before mujoco i
 import math
 from collections import Counter
 
-import mujoco
 import numpy as np
 import pytest
 
 from racemj.errors import RacemjError
 from racemj.render import project_points, render_lap, world_model
 from racemj.render.video import _make_renderer
-from racemj.sim.runner import fly
+from racemj.sim.runner import ExitStatus, fly
 from racemj.sim.simulator import Simulator
-from racemj.tracks import load_track
+from racemj.tracks import load_track, track_names
 from racemj.vehicle import load_vehicle
 from racemj.viz import RerunObserver
+from racemj.viz.rerun_log import blueprint, overview_eye
 
 
 @pytest.fixture(scope="module")
@@ -53,6 +53,20 @@ def test_rrd_holds_track_drone_and_decimated_series(lap, tmp_path):
         assert rows[entity] == 1, entity  # static, logged once
 
 
+@pytest.mark.parametrize("name", track_names())
+def test_overview_eye_sees_the_whole_track(name):
+    track = load_track(name)
+    eye, target = overview_eye(track)
+    sight = (target - eye) / np.linalg.norm(target - eye)
+    to_wps = track.waypoints_W - eye
+    cos = to_wps @ sight / np.linalg.norm(to_wps, axis=1)
+    # every gate in front of the eye and near the line of sight: square's, 19° off at most, all lie
+    # inside the 3D view of the default layout (docs/rerun_viewer.png); 25° leaves room, not a whole half-space
+    assert np.all(cos > math.cos(math.radians(25.0)))
+    assert eye[2] > track.waypoints_W[:, 2].max() + 5.0  # looking down on the gates, not along the floor
+    assert blueprint(track=track) is not None
+
+
 def test_two_recordings_in_one_process(lap, tmp_path):
     vehicle, track = lap
     a, b = RerunObserver(save=tmp_path / "a.rrd"), RerunObserver(save=tmp_path / "b.rrd", decimate=5)
@@ -60,14 +74,70 @@ def test_two_recordings_in_one_process(lap, tmp_path):
     assert _rrd_rows(tmp_path / "a.rrd")["/world/drone"] == a.samples > _rrd_rows(tmp_path / "b.rrd")["/world/drone"]
 
 
+class _Counter:
+    """Counts the runner's hook calls."""
+
+    def __init__(self):
+        self.calls = Counter()
+
+    def on_reset(self, sim):
+        self.calls["reset"] += 1
+
+    def on_chunk(self, sim, trace):
+        self.calls["chunk"] += 1
+
+    def on_end(self, sim, result):
+        self.calls["end"] += 1
+
+
+def test_observers_change_neither_the_flight_nor_the_compiled_chunks(lap, tmp_path, monkeypatch):
+    # the structural half of "logging costs nothing when off" (the timing is `racemj bench`): the
+    # runner calls the compiled kernel once per chunk of the same length whether or not observers are
+    # attached, so with none there is no Python between the steps of a chunk; and observers only read
+    # the simulator, so the lap is bit-for-bit the same with and without them
+    from racemj.sim import kernel
+
+    vehicle, track = lap
+    calls = []
+    run_steps = kernel.run_steps
+
+    def counting_run_steps(n, *args):
+        calls.append(int(n))
+        return run_steps(n, *args)
+
+    monkeypatch.setattr(kernel, "run_steps", counting_run_steps)
+    bare = fly(vehicle, track)
+    bare_calls, calls[:] = list(calls), []
+    counter = _Counter()
+    logged = fly(vehicle, track, observers=(RerunObserver(save=tmp_path / "lap.rrd"), counter))
+    assert bare.result.status == ExitStatus.COMPLETED and calls == bare_calls  # same compiled calls, same sizes
+    assert len(set(bare_calls)) == 1 and bare_calls[0] == 500  # every chunk: 0.5 s at 1 kHz in one call
+    assert counter.calls == {"reset": 1, "chunk": len(bare_calls), "end": 1}
+    assert np.array_equal(bare.trace, logged.trace)  # bitwise: observers must not change physics
+    assert bare.result.as_dict() == logged.result.as_dict()
+
+
+def test_bench_observers_reports_all_variants():
+    from racemj.bench import bench_observers
+
+    res = bench_observers(repeats=1)  # numbers are not asserted (no timed tests): only what is reported
+    assert res["lap_chunks"] == math.ceil(res["lap_sim_time_s"] / 0.5)  # 0.5 s chunks, the last one partial
+    for name in ("none", "noop", "rerun"):
+        assert res[f"lap_wall_s_{name}"] > 0
+        assert res[f"lap_sim_per_wall_{name}"] == pytest.approx(res["lap_sim_time_s"] / res[f"lap_wall_s_{name}"])
+    assert res["rrd_bytes"] > 100_000  # a real recording was written (a square lap is ~1.9 MB)
+
+
 def test_mp4_frame_count_and_not_blank(lap, tmp_path):
     import imageio.v3 as iio
 
     vehicle, track = lap
     out = tmp_path / "lap.mp4"
-    res = render_lap(vehicle, track, out, size=(96, 64), fps=10, duration_s=1.0, still_path=tmp_path / "s.png")
+    res = render_lap(vehicle, track, out, size=(96, 64), fps=10, duration_s=1.0, still_path=tmp_path / "s.png",
+                     still_time_s=0.55)
     frames = iio.imread(out)
     assert res.frames == 10 and frames.shape == (10, 64, 96, 3)  # duration × fps, exact frame times k/fps
+    assert res.still_time_s == pytest.approx(0.6)  # the first frame at or after the asked time
     assert all(f.std() > 10 for f in frames)  # sky, floor and gates: far from a uniform (blank) image
     assert iio.imread(tmp_path / "s.png").shape == (64, 96, 3)
 
@@ -97,6 +167,9 @@ def test_fpv_sees_the_next_gates_poles(lap):
     (dict(size=(95, 64)), "--size"),
     (dict(out_path="/nonexistent_dir/lap.mp4"), "-o"),
     (dict(out_path="lap.avi"), "-o"),
+    (dict(still_time_s=-0.5), "--still-time"),
+    (dict(still_time_s=math.nan), "--still-time"),
+    (dict(still_time_s=0.1), "--still-time"),  # = --duration: no frame is rendered at the run's end time
 ])
 def test_bad_input(lap, tmp_path, kwargs, needle):
     vehicle, track = lap
@@ -111,6 +184,12 @@ def test_cli_errors(tmp_path, capsys):
 
     assert main(["render", "SY250", "square", "-o", str(tmp_path / "x.mp4"), "--size", "640by360"]) == 2
     assert "--size" in capsys.readouterr().err
+    render = ["render", "SY250", "square", "-o", str(tmp_path / "x.mp4")]
+    for extra in (["--still-time", "soon"], ["--still-time", "-1"], ["--still-time", "inf"]):
+        assert main(render + ["--still", str(tmp_path / "s.png"), *extra]) == 2
+        assert "--still-time" in capsys.readouterr().err
+    assert main(render + ["--still-time", "6.4"]) == 2  # a still time without a still file
+    assert "needs --still" in capsys.readouterr().err
     assert main(["replay", str(tmp_path / "none.rrd")]) == 2
     with pytest.raises(RacemjError, match="--save"):
         RerunObserver(save=tmp_path / "missing" / "a.rrd")

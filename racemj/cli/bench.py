@@ -1,4 +1,4 @@
-"""``racemj bench``: step rates and sweep wall time on this machine (see :mod:`racemj.bench`)."""
+"""``racemj bench``: step rates, observer cost per lap, sweep wall time on this machine (:mod:`racemj.bench`)."""
 
 from __future__ import annotations
 
@@ -9,6 +9,10 @@ def cmd_bench(args) -> int:
     from ..bench import bench_step, format_bench
 
     res = bench_step(args.airframe, args.track, steps=args.steps)
+    if not args.no_observers:
+        from ..bench import bench_observers
+
+        res.update(bench_observers(args.airframe, args.track))
     if args.sweep:
         from ..batch.bench import bench_sweep
 
@@ -21,10 +25,13 @@ def register(sub) -> None:
     p = sub.add_parser("bench", help="benchmark the compiled step against bare mj_step",
                        description="Steps per second of bare mj_step, the open-loop propulsion step and the full stack "
                                    "(physics + controller + pilot + metrics), their ratio and the real-time factor; "
+                                   "the wall time of one lap with no observer, a no-op observer and a rerun "
+                                   "recording (what logging costs, and that it costs nothing when off); "
                                    "--sweep adds the wall time of the full 15 × 5 sweep.")
     p.add_argument("--airframe", default="SY250")
     p.add_argument("--track", default="square")
     p.add_argument("--steps", type=int, default=200_000)
     p.add_argument("--sweep", action="store_true", help="also time the full 15 airframes × 5 tracks sweep")
+    p.add_argument("--no-observers", action="store_true", help="skip the one-lap observer-cost measurement")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_bench)

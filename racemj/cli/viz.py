@@ -19,7 +19,9 @@ def register(subparsers) -> None:
     p.add_argument("--size", default="640x360", metavar="WxH", help="frame size in pixels, even (default 640x360)")
     p.add_argument("--fps", default="30", metavar="N", help="frames per second of simulated time (default 30)")
     p.add_argument("--no-osd", action="store_true", help="no speed / lap clock / battery overlay")
-    p.add_argument("--still", metavar="F.png", help="also write a mid-run frame as PNG")
+    p.add_argument("--still", metavar="F.png", help="also write one frame as PNG (mid-run unless --still-time)")
+    p.add_argument("--still-time", metavar="S", help="simulated time of the --still frame, s (>= 0; the first "
+                                                     "frame at or after it; the last frame if the run ends first)")
     p.add_argument("--duration", metavar="S", help="stop after S seconds of simulated time")
     p.set_defaults(func=_render)
 
@@ -39,6 +41,16 @@ def _number(text, flag: str) -> float:
     return value
 
 
+def _time(text, flag: str) -> float:
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        raise RacemjError(f"{flag} {text!r}: expected a time in seconds") from None
+    if not math.isfinite(value) or value < 0:
+        raise RacemjError(f"{flag} {text!r}: must be a time >= 0 s")
+    return value
+
+
 def _render(args) -> int:
     from ..render import CAMERAS, render_lap
     from ..render.video import parse_size
@@ -50,10 +62,15 @@ def _render(args) -> int:
     size = parse_size(args.size, "--size")
     fps = _number(args.fps, "--fps")
     duration = _number(args.duration, "--duration") if args.duration is not None else None
+    still_time = _time(args.still_time, "--still-time") if args.still_time is not None else None
+    if still_time is not None and args.still is None:
+        raise RacemjError(f"--still-time {args.still_time}: needs --still F.png (the file to write the frame to)")
     result = render_lap(load_vehicle(args.airframe), load_track(args.track), Path(args.output), camera=args.camera,
-                        size=size, fps=fps, osd=not args.no_osd, duration_s=duration, still_path=args.still)
+                        size=size, fps=fps, osd=not args.no_osd, duration_s=duration, still_path=args.still,
+                        still_time_s=still_time)
     print(f"wrote {result.path}: {result.frames} frames at {result.fps:g} fps ({result.sim_time_s:.2f} s simulated)"
-          + (f"; still {result.still_path}" if result.still_path else ""))
+          + (f"; still {result.still_path} at t = {result.still_time_s:.2f} s" if result.still_time_s is not None
+             else ""))
     return 0
 
 

@@ -36,6 +36,8 @@ class RenderResult:
     still_path: Path | None = None
     sim_time_s: float = 0.0
     fps: float = 30.0
+    still_time_s: float | None = None
+    """Simulated time of the frame written as the still, s (the last frame if the run ended before the asked time)."""
 
 
 def world_model(vehicle, track) -> mujoco.MjModel:
@@ -167,7 +169,9 @@ class _FrameObserver:
         self.frames = 0
         self.still_time = still_time
         self.still = None
+        self.still_t = None
         self.last_frame = None
+        self.last_t = None
 
     def on_reset(self, sim) -> None:
         self.data.qpos[:] = sim.data.qpos
@@ -214,8 +218,8 @@ class _FrameObserver:
             frame = _osd(frame, float(row[T_COL["speed"]]), _lap_clock(sim, tf), float(row[T_COL["vbatt"]]), self.cells)
         self.writer.append_data(frame)
         if self.still_time is not None and self.still is None and tf >= self.still_time:
-            self.still = frame.copy()
-        self.last_frame = frame
+            self.still, self.still_t = frame.copy(), tf
+        self.last_frame, self.last_t = frame, tf
         self.frames += 1
 
     def on_end(self, sim, result) -> None:
@@ -268,7 +272,9 @@ def render_lap(vehicle, track, out_path, camera: str = "fpv", size=(640, 360), f
         fps: frame rate; frames are rendered at exactly ``k / fps`` of simulated time.
         osd: draw speed, lap clock and battery voltage over the frames.
         duration_s: stop after this much simulated time (default: the whole run).
-        still_path: also write one frame as PNG, at ``still_time_s`` (default mid-run).
+        still_path: also write one frame as PNG: the first frame at or after ``still_time_s``
+            (default mid-run; the last frame if the run ends before it).
+        still_time_s: simulated time of the still, s, >= 0 (and < ``duration_s`` if given).
     """
     import imageio.v2 as imageio
 
@@ -283,6 +289,10 @@ def render_lap(vehicle, track, out_path, camera: str = "fpv", size=(640, 360), f
         raise RacemjError(f"--fps {fps!r}: must be a number from 1 to 240")
     if duration_s is not None and not (math.isfinite(duration_s) and duration_s > 0):
         raise RacemjError(f"--duration {duration_s!r}: must be > 0 s")
+    if still_time_s is not None and not (isinstance(still_time_s, (int, float)) and math.isfinite(still_time_s)
+                                         and 0 <= still_time_s < (duration_s or math.inf)):
+        limit = f"a time from 0 to under the --duration {duration_s:g} s" if duration_s is not None else "a time >= 0 s"
+        raise RacemjError(f"--still-time {still_time_s!r}: must be {limit}")
     out_path = Path(out_path)
     _check_out(out_path, "-o", (".mp4",))
     if still_path is not None:
@@ -304,12 +314,13 @@ def render_lap(vehicle, track, out_path, camera: str = "fpv", size=(640, 360), f
     finally:
         writer.close()
         renderer.close()
+    still_t = None
     if still_path is not None:
-        still = obs.still if obs.still is not None else obs.last_frame
+        still, still_t = (obs.still, obs.still_t) if obs.still is not None else (obs.last_frame, obs.last_t)
         if still is not None:
             imageio.imwrite(str(still_path), still)
     return RenderResult(frames=obs.frames, path=out_path, still_path=still_path,
-                        sim_time_s=episode.result.sim_time_s, fps=float(fps))
+                        sim_time_s=episode.result.sim_time_s, fps=float(fps), still_time_s=still_t)
 
 
 def _expected_time(track) -> float:

@@ -57,11 +57,50 @@ def _panels() -> list[tuple[str, str, list[tuple[str, str, float]]]]:
     ]
 
 
-def blueprint(fpv: bool = False):
-    """The viewer layout: 3D view (and FPV image) on the left, a grid of plot panels on the right."""
+EYE_TARGET_IN, EYE_DIST_L, EYE_DIST_S = 0.36, 0.66, 1.0
+EYE_AZIMUTH_DEG, EYE_ELEVATION_DEG = 9.0, 23.0
+"""The overview eye of :func:`overview_eye` (tuned by eye on ``square`` in the default layout)."""
+
+
+def overview_eye(track) -> tuple[np.ndarray, np.ndarray]:
+    """Eye position and look target (W, m) of a 3D view that shows the whole ``track``.
+
+    The eye looks along the track's longer horizontal extent ``L`` (the shorter is ``S``) from the
+    end nearer the start, at a target on the ground ``EYE_TARGET_IN · L`` inside that end, from
+    ``EYE_DIST_L · L + EYE_DIST_S · S`` away, turned ``EYE_AZIMUTH_DEG`` to the side and raised
+    ``EYE_ELEVATION_DEG``: near gates large, far ones still in the layout's tall, narrow 3D view.
+    (The viewer's own heuristic eye, for a long thin track like ``square``, sits low at one end
+    and shows little but the floor grid.)
+    """
+    wps = np.asarray(track.waypoints_W, float)
+    start = np.asarray(track.start_position_W, float)
+    pts = np.vstack([wps, start[None, :]])
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    centre = 0.5 * (lo + hi)
+    ext = hi[:2] - lo[:2]
+    k = int(np.argmax(ext))  # the long axis
+    sign = 1.0 if start[k] >= centre[k] else -1.0
+    target = np.array([centre[0], centre[1], 0.0])
+    target[k] = (hi[k] if sign > 0 else lo[k]) - sign * EYE_TARGET_IN * ext[k]
+    axis = np.zeros(2)
+    axis[k] = sign
+    az, el = math.radians(EYE_AZIMUTH_DEG), math.radians(EYE_ELEVATION_DEG)
+    d = np.array([axis[0] * math.cos(az) + axis[1] * math.sin(az), -axis[0] * math.sin(az) + axis[1] * math.cos(az)])
+    dist = EYE_DIST_L * ext[k] + EYE_DIST_S * ext[1 - k]
+    eye = target + dist * np.array([math.cos(el) * d[0], math.cos(el) * d[1], math.sin(el)])
+    return eye, target
+
+
+def blueprint(fpv: bool = False, track=None):
+    """The viewer layout: 3D view (and FPV image) on the left, a grid of plot panels on the right;
+    with ``track``, the 3D view opens on :func:`overview_eye`."""
     import rerun.blueprint as rrb
 
-    left = [rrb.Spatial3DView(origin="world", name="Track")]
+    eye = None
+    if track is not None:
+        position, target = overview_eye(track)
+        eye = rrb.EyeControls3D(position=position, look_target=target, eye_up=(0.0, 0.0, 1.0))
+    left = [rrb.Spatial3DView(origin="world", name="Track", eye_controls=eye)]
     if fpv:
         left.append(rrb.Spatial2DView(origin="fpv", name="FPV"))
     plots = [rrb.TimeSeriesView(origin=f"plots/{key}", name=title) for key, title, _ in _panels()]
@@ -111,7 +150,7 @@ class RerunObserver:
     def on_reset(self, sim) -> None:
         import rerun as rr
 
-        self._open_sinks()
+        self._open_sinks(sim.track)
         self._row = 0  # trace rows seen so far (for decimation across chunks)
         self._angle = sim.data.qpos[7:11].copy()  # rotor angles, rad, about +z_B
         self._spin = np.asarray(sim.geometry.spin, float)
@@ -187,10 +226,10 @@ class RerunObserver:
         self.close()
 
     # -- sinks ------------------------------------------------------------------------------------------------
-    def _open_sinks(self) -> None:
+    def _open_sinks(self, track=None) -> None:
         if self._sinks_open:
             return
-        bp = blueprint()
+        bp = blueprint(track=track)
         if self.save is not None:
             self.rec.save(str(self.save), default_blueprint=bp)
         if self.spawn:
