@@ -7,21 +7,21 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.31388946950563756, ki: 2.7535774781053015, kd: 0.0069038427763000185, n: 500.0, out_min: -1.0, out_max: 1.0,
+rate_roll: {kp: 0.3110369276234047, ki: 0.8111272095336943, kd: 0.005472882028995438, n: 500.0, out_min: -1.0, out_max: 1.0,
   i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.4811422862083179, ki: 4.220793278455377, kd: 0.010582485300457372, n: 500.0, out_min: -1.0, out_max: 1.0,
+rate_pitch: {kp: 0.4767697963478454, ki: 1.2433281072330007, kd: 0.008389051648424252, n: 500.0, out_min: -1.0, out_max: 1.0,
   i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_yaw: {kp: 0.12634714819839213, ki: 0.6230666787767648, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1,
-  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-att_roll: {kp: 10.574177521161305, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+rate_yaw: {kp: 0.1262190512279668, ki: 0.6218039277624811, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-att_pitch: {kp: 10.574177521161305, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+att_pitch: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
 att_yaw: {kp: 29.963282511621077, ki: 0.0, kd: 0.0, n: 100.0, out_min: -6.0, out_max: 6.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-pos_x: {kp: 4.0, ki: 0.2, kd: 3.0, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true, anti_windup: clamp,
-  kb: 0.0}
-pos_y: {kp: 4.0, ki: 0.2, kd: 3.0, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true, anti_windup: clamp,
-  kb: 0.0}
+pos_x: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+pos_y: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
 alt: {kp: 10.137582944640865, ki: 0.8069407350096531, kd: 4.457539968580886, n: 40.0, out_min: -15.0, out_max: 15.0, i_limit: 3.0,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}

@@ -7,21 +7,21 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.32724408056068705, ki: 2.8707300423119193, kd: 0.0071950424735432485, n: 500.0, out_min: -1.0, out_max: 1.0,
+rate_roll: {kp: 0.3242701756157957, ki: 0.8456370910424641, kd: 0.005703724712053395, n: 500.0, out_min: -1.0, out_max: 1.0,
   i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.5228980139464445, ki: 4.5870930197709665, kd: 0.011496841786198083, n: 500.0, out_min: -1.0, out_max: 1.0,
+rate_pitch: {kp: 0.5181460594215992, ki: 1.3512298058010281, kd: 0.009113889299143125, n: 500.0, out_min: -1.0, out_max: 1.0,
   i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_yaw: {kp: 0.1365453666607889, ki: 0.6733580402946997, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1, d_on_measurement: true,
+rate_yaw: {kp: 0.13640693023349895, ki: 0.6719933652489607, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1,
+  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-att_roll: {kp: 10.574177521161305, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
-  anti_windup: clamp, kb: 0.0}
-att_pitch: {kp: 10.574177521161305, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_pitch: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
 att_yaw: {kp: 29.963282511621077, ki: 0.0, kd: 0.0, n: 100.0, out_min: -6.0, out_max: 6.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-pos_x: {kp: 8.123670483618943, ki: 0.5788532249433501, kd: 3.135225874666596, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
-  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-pos_y: {kp: 8.123670483618943, ki: 0.5788532249433501, kd: 3.135225874666596, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
-  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+pos_x: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+pos_y: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
 alt: {kp: 10.137582944640865, ki: 0.8069407350096531, kd: 4.457539968580886, n: 40.0, out_min: -15.0, out_max: 15.0, i_limit: 3.0,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}

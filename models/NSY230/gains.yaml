@@ -7,21 +7,21 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.2694498091000351, ki: 2.3637330904606975, kd: 0.005923979997440934, n: 500.0, out_min: -1.0, out_max: 1.0,
+rate_roll: {kp: 0.2670011227301864, ki: 0.6962899141182333, kd: 0.004696115586441335, n: 500.0, out_min: -1.0, out_max: 1.0,
   i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.5814408486221604, ki: 5.100656699754814, kd: 0.012783248830040873, n: 500.0, out_min: -1.0, out_max: 1.0,
+rate_pitch: {kp: 0.5761568727839523, ki: 1.5025113578820644, kd: 0.01013366252115058, n: 500.0, out_min: -1.0, out_max: 1.0,
   i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_yaw: {kp: 0.13668976417825232, ki: 0.6740701203290529, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1,
+rate_yaw: {kp: 0.13655118135363734, ki: 0.6727040021315354, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-att_roll: {kp: 10.574177521161305, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-att_pitch: {kp: 10.574177521161305, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_pitch: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
 att_yaw: {kp: 29.963282511621077, ki: 0.0, kd: 0.0, n: 100.0, out_min: -6.0, out_max: 6.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-pos_x: {kp: 8.123670483618943, ki: 0.5788532249433501, kd: 3.135225874666596, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
-  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-pos_y: {kp: 8.123670483618943, ki: 0.5788532249433501, kd: 3.135225874666596, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
-  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+pos_x: {kp: 5.7004106812119915, ki: 0.0, kd: 3.5813299251433093, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+pos_y: {kp: 5.7004106812119915, ki: 0.0, kd: 3.5813299251433093, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
 alt: {kp: 10.137582944640865, ki: 0.8069407350096531, kd: 4.457539968580886, n: 40.0, out_min: -15.0, out_max: 15.0, i_limit: 3.0,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}

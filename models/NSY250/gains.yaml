@@ -7,21 +7,21 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.2893111575530577, ki: 2.5379656375772943, kd: 0.006355934079894725, n: 500.0, out_min: -1.0, out_max: 1.0,
+rate_roll: {kp: 0.2866819766658583, ki: 0.7476139683263888, kd: 0.005038538467699288, n: 500.0, out_min: -1.0, out_max: 1.0,
   i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.6806635434602144, ki: 5.971082134075011, kd: 0.014953632101199814, n: 500.0, out_min: -1.0, out_max: 1.0,
+rate_pitch: {kp: 0.6744778588353454, ki: 1.7589144405122652, kd: 0.011854190057138878, n: 500.0, out_min: -1.0, out_max: 1.0,
   i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_yaw: {kp: 0.1587499672514485, ki: 0.7828575180499319, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1, d_on_measurement: true,
+rate_yaw: {kp: 0.15858901870492415, ki: 0.7812709236152914, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1,
+  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-att_roll: {kp: 10.574177521161305, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
-  anti_windup: clamp, kb: 0.0}
-att_pitch: {kp: 10.574177521161305, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_pitch: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
 att_yaw: {kp: 29.963282511621077, ki: 0.0, kd: 0.0, n: 100.0, out_min: -6.0, out_max: 6.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-pos_x: {kp: 5.7004106812119915, ki: 0.34025085597051774, kd: 3.5813299251433093, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
-  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-pos_y: {kp: 5.7004106812119915, ki: 0.34025085597051774, kd: 3.5813299251433093, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
-  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+pos_x: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+pos_y: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
 alt: {kp: 10.137582944640865, ki: 0.8069407350096531, kd: 4.457539968580886, n: 40.0, out_min: -15.0, out_max: 15.0, i_limit: 3.0,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}

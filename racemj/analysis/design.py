@@ -8,16 +8,21 @@ delays as Padé approximants).
 
 Search (a small grid per loop, structured so each candidate is a physically sensible shape):
 
-* rate: PID with the derivative zero near the motor pole (``Kd = Kp·r·τ``, r ∈ {0.5, 0.75, 1}),
-  ``Kp = I ω_c``, integral ``Ki = Kp ω_c/k``; the fastest candidate whose margins clear the
-  requirements with a buffer is kept (the outer loops need bandwidth).
+* rate: PID with ``Kp = I ω_c``, ``Kd = Kp·r·τ`` (τ the motor lag; r from 0.2, a light derivative that
+  leaves the reference response damped, to 1, the derivative zero on the motor pole), integral
+  ``Ki = Kp ω_c/k``, the derivative on the measurement or on the error; the fastest candidate whose
+  margins clear the requirements with a buffer is kept (the outer loops need bandwidth).
 * attitude: proportional (as the default cascade), ``Kp`` on a grid; fastest with buffer, at most
   1/``separation_min`` of the rate loop's bandwidth.
 * x–y position and altitude: PID on a grid of ``(ω_n, ζ)`` with ``Kp = ω_n²``, ``Kd = 2ζω_n`` and a small
-  integral; the candidate nearest the middle of the required ranges is kept.
+  (or, for x–y, no) integral; the candidate nearest the middle of the required ranges is kept.
 
-When no candidate meets every requirement, the one with the smallest normalised violation is kept and
-its misses are reported. Output limits stay those of :data:`~racemj.control.gains.DEFAULT_GAINS`.
+Every candidate's peak output for the requirement's ``design_step`` must stay within the loop's output
+limits (x–y: also ``g·tan(max_tilt)``), so that the linear prediction is what flies. When no candidate
+meets every requirement, the one with the smallest weighted violation is kept (robustness — margins,
+separation, effort — weighs 10× the step-response ranges) and every miss is explained by
+:func:`explain_misses` (and, for x–y settling, the bound of :func:`settling_bound`). Output limits stay
+those of :data:`~racemj.control.gains.DEFAULT_GAINS`.
 """
 
 from __future__ import annotations
@@ -42,6 +47,7 @@ _MARGIN_BUFFER_DB = 2.0
 _MARGIN_BUFFER_DEG = 5.0
 _RATE_N = 500.0  # rate-loop derivative filter, rad/s (N dt = 0.5 at 1 kHz: the filter's lag stays small at crossover)
 _POS_N = 60.0
+_BACKTRACK = 8  # passing rate designs tried for an attitude loop that passes too
 _HARD = 10.0  # weight of robustness violations against step-response violations in the search
 
 
@@ -251,12 +257,12 @@ def explain_misses(misses, evaluated) -> tuple[str, ...]:
     return tuple(out)
 
 
-def _choose(name, candidates, plant, req, inner_bw, separation, t_final, prefer_fast: bool,
-            effort_limit: float = math.inf) -> LoopDesign:
-    best = None
-    best_key = None
+def _ranked(name, candidates, plant, req, inner_bw, separation, t_final, prefer_fast: bool,
+            effort_limit: float = math.inf) -> list:
+    """Every candidate as a :class:`LoopDesign`, best first, each miss explained (see :func:`_choose`)."""
+    scored = []
     evaluated = []
-    for g in candidates:
+    for i, g in enumerate(candidates):
         L, T, U = closed_loops(g, plant, effort=True)
         m = loop_metrics(L, T, t_final, U=U, step=req.design_step)
         misses = check_metrics(m, req, inner_bw, separation, effort_limit)
@@ -270,12 +276,44 @@ def _choose(name, candidates, plant, req, inner_bw, separation, t_final, prefer_
             key = (0, (0.0 if buffered else 1.0) - m["bandwidth_rad_s"] * 1e-6)
         else:
             key = (0, _centre_distance(m, req))
-        if best_key is None or key < best_key:
-            best_key = key
-            best = LoopDesign(name=name, gains=g, plant=plant, open_loop=L, closed_loop=T, metrics=m, misses=misses,
-                              effort_limit=effort_limit)
-    if best.misses:
-        best = replace(best, why=explain_misses(best.misses, evaluated))
+        scored.append((key, i, LoopDesign(name=name, gains=g, plant=plant, open_loop=L, closed_loop=T, metrics=m,
+                                          misses=misses, effort_limit=effort_limit)))
+    scored.sort(key=lambda x: (x[0], x[1]))
+    return [d if not d.misses else replace(d, why=explain_misses(d.misses, evaluated)) for _, _, d in scored]
+
+
+def _choose(name, candidates, plant, req, inner_bw, separation, t_final, prefer_fast: bool,
+            effort_limit: float = math.inf) -> LoopDesign:
+    """The best candidate: if some meet every requirement, the fastest with buffered margins
+    (``prefer_fast``) or the one nearest the middle of the ranges; else the smallest weighted violation."""
+    return _ranked(name, candidates, plant, req, inner_bw, separation, t_final, prefer_fast, effort_limit)[0]
+
+
+def settling_bound(accel_limit: float, step: float, threshold: float = 0.02) -> tuple[float, float]:
+    """Shortest 2 % settling time (s) of a position step that never asks for more than ``accel_limit``.
+
+    With the derivative on the measurement, a PD position loop's reference response with ideal inner
+    loops is ``ω_n²/(s² + 2ζω_n s + ω_n²)``, and its first command is ``Kp·step = ω_n²·step``; keeping that
+    within ``accel_limit`` (m/s²) caps ``ω_n``. Returns ``(settling_s, zeta)`` minimised over ζ (closed-form
+    step response; inner-loop lag only adds to it). Units: m/s², m.
+    """
+    wn = math.sqrt(accel_limit / step)
+    t = np.linspace(0.0, 20.0 / wn, 20001)
+    best = (math.inf, math.nan)
+    for zeta in np.linspace(0.3, 1.5, 121):
+        if zeta < 1.0:
+            wd = wn * math.sqrt(1.0 - zeta * zeta)
+            y = 1.0 - np.exp(-zeta * wn * t) * (np.cos(wd * t) + zeta * wn / wd * np.sin(wd * t))
+        elif zeta == 1.0:
+            y = 1.0 - np.exp(-wn * t) * (1.0 + wn * t)
+        else:
+            r = math.sqrt(zeta * zeta - 1.0)
+            p1, p2 = -wn * (zeta - r), -wn * (zeta + r)
+            y = 1.0 + (p2 * np.exp(p1 * t) - p1 * np.exp(p2 * t)) / (p1 - p2)
+        outside = np.nonzero(np.abs(y - 1.0) > threshold)[0]
+        ts = float(t[outside[-1] + 1]) if outside.size else 0.0
+        if ts < best[0]:
+            best = (ts, float(zeta))
     return best
 
 
@@ -292,13 +330,14 @@ def effort_limit(name: str, gains: CascadeGains) -> float:
 
 # -- the design ---------------------------------------------------------------------------------------------
 def _rate_candidates(name: str, base: PIDGains, inertia: float, tau: float, ratios):
-    for wc in np.geomspace(40.0, 400.0, 12):
+    for wc in np.geomspace(40.0, 600.0, 14):
         kp = inertia * wc
         for r in ratios:
-            for k_int in (10.0, 30.0):
-                # derivative on the measurement (no kick from reference steps) or on the error (the
-                # setpoint derivative acts as a feedforward: fast, but a step kicks the output by ~Kd·N)
-                for d_on_meas in ((True, False) if r > 0.0 else (True,)):
+            for k_int in (10.0, 30.0, 100.0):  # integral zero a decade to two below crossover
+                # derivative on the measurement (no kick from reference steps) or, for the heavier
+                # derivatives that cancel the motor lag, also on the error (the setpoint derivative acts
+                # as a feedforward: fast, but a step kicks the output by ~Kd·N)
+                for d_on_meas in ((True, False) if r >= 0.5 else (True,)):
                     yield replace(base, kp=float(kp), ki=float(kp * wc / k_int), kd=float(kp * r * tau), n=_RATE_N,
                                   d_on_measurement=d_on_meas, loop=name)
 
@@ -308,11 +347,13 @@ def _attitude_candidates(name: str, base: PIDGains):
         yield replace(base, kp=float(kp), ki=0.0, kd=0.0, loop=name)
 
 
-def _second_order_candidates(name: str, base: PIDGains, wn_range, zetas, n: float, ki_ratio: float):
+def _second_order_candidates(name: str, base: PIDGains, wn_range, zetas, n: float, ki_ratios):
     for wn in np.geomspace(*wn_range, 14):
         for zeta in zetas:
-            kp = wn * wn
-            yield replace(base, kp=float(kp), ki=float(kp * wn * ki_ratio), kd=float(2.0 * zeta * wn), n=n, loop=name)
+            for ki_ratio in ki_ratios:
+                kp = wn * wn
+                yield replace(base, kp=float(kp), ki=float(kp * wn * ki_ratio), kd=float(2.0 * zeta * wn), n=n,
+                              loop=name)
 
 
 def _scaled(design: LoopDesign, name: str, factor: float, plant, req, inner_bw, separation,
@@ -330,6 +371,21 @@ def _scaled(design: LoopDesign, name: str, factor: float, plant, req, inner_bw, 
     why = tuple(f"{w} (from the {design.name} search, gains x{factor:.3g})" for w in design.why) if misses else ()
     return replace(design, name=name, gains=gains, plant=plant, open_loop=L, closed_loop=T, metrics=m,
                    misses=misses, why=why, effort_limit=limit)
+
+
+def _with_settling_bound(design: LoopDesign, req) -> LoopDesign:
+    """Add the physical bound (:func:`settling_bound`) to the explanation of an x–y settling-time miss."""
+    if not any(m.startswith("settling_time_s") for m in design.misses):
+        return design
+    ts, zeta = settling_bound(design.effort_limit, req.design_step)
+    if not ts > req.settling_time[1]:
+        return design
+    note = (f"; and no linear loop can: a {req.design_step:g} m step that asks for at most "
+            f"{design.effort_limit:.3g} m/s^2 (Kp <= {design.effort_limit / req.design_step:.3g}) settles in "
+            f">= {ts:.3g} s even with ideal inner loops (zeta {zeta:.2g})")
+    why = tuple(w.replace(" (from", note + " (from", 1) if w.startswith("settling_time_s") and " (from" in w
+                else (w + note if w.startswith("settling_time_s") else w) for w in design.why)
+    return replace(design, why=why)
 
 
 def design_airframe(vehicle, requirements: Requirements | None = None, *, sim=None,
@@ -366,10 +422,20 @@ def design_airframe(vehicle, requirements: Requirements | None = None, *, sim=No
     # pitch is roll scaled by I_yy/I_xx, torques included: the roll search keeps the effort of both in limits
     pitch_factor = plants.inertia[1] / plants.inertia[0]
 
-    loops["rate_roll"] = _choose("rate_roll", _rate_candidates("rate_roll", base.rate_roll, plants.inertia[0], tau,
-                                                               (0.5, 0.75, 1.0)),
-                                 plants.rate_plant(0), req.of("rate_roll"), None, sep, 0.3, prefer_fast=True,
-                                 effort_limit=lim("rate_roll") / max(1.0, pitch_factor))
+    rate_ranked = _ranked("rate_roll", _rate_candidates("rate_roll", base.rate_roll, plants.inertia[0], tau,
+                                                        (0.2, 0.25, 0.3, 0.4, 0.5, 0.75, 1.0)),
+                          plants.rate_plant(0), req.of("rate_roll"), None, sep, 0.3, prefer_fast=True,
+                          effort_limit=lim("rate_roll") / max(1.0, pitch_factor))
+    # inner to outer with backtracking: of the rate designs that pass, the first (best-ranked) whose
+    # attitude loop can then pass too (a faster rate loop with thin margins can leave it no room)
+    att_req = req.of("att_roll")
+    for rate in [d for d in rate_ranked if d.passed][:_BACKTRACK] or rate_ranked[:1]:
+        att = _choose("att_roll", _attitude_candidates("att_roll", base.att_roll),
+                      plants.attitude_plant(rate.closed_loop), att_req, rate.metrics["bandwidth_rad_s"], sep, 1.0,
+                      prefer_fast=True, effort_limit=lim("att_roll"))
+        if att.passed:
+            break
+    loops["rate_roll"] = rate_ranked[0] if not att.passed else rate
     loops["rate_pitch"] = _scaled(loops["rate_roll"], "rate_pitch", pitch_factor,
                                   plants.rate_plant(1), req.of("rate_pitch"), None, sep, lim("rate_pitch"))
     # yaw: the frame feels the motor torque directly (lead in the plant), so little derivative is needed
@@ -385,15 +451,18 @@ def design_airframe(vehicle, requirements: Requirements | None = None, *, sim=No
     loops["att_pitch"] = _scaled(loops["att_roll"], "att_pitch", 1.0, plants.attitude_plant(loops["rate_pitch"].closed_loop),
                                  req.of("att_pitch"), bw("rate_pitch"), sep, lim("att_pitch"))
     loops["pos_x"] = _choose("pos_x", _second_order_candidates("pos_x", base.pos_x, (2.0, 20.0),
-                                                               (0.45, 0.55, 0.65, 0.75, 0.9), _POS_N, 1.0 / 40.0),
+                                                               (0.45, 0.55, 0.65, 0.75, 0.9, 1.0), _POS_N,
+                                                               (0.0, 1.0 / 40.0)),
                              plants.position_plant(loops["att_pitch"].closed_loop), req.of("pos_x"),
-                             bw("att_pitch"), sep, 2.0, prefer_fast=False, effort_limit=lim("pos_x"))
+                             bw("att_pitch"), sep, 3.0, prefer_fast=False, effort_limit=lim("pos_x"))
     loops["pos_y"] = _scaled(loops["pos_x"], "pos_y", 1.0, plants.position_plant(loops["att_roll"].closed_loop),
                              req.of("pos_y"), bw("att_roll"), sep, lim("pos_y"))
     loops["alt"] = _choose("alt", _second_order_candidates("alt", base.alt, (2.0, 15.0), (0.6, 0.7, 0.8, 0.9),
-                                                           40.0, 1.0 / 40.0),
+                                                           40.0, (1.0 / 40.0,)),
                            plants.altitude_plant(), req.of("alt"), None, sep, 4.0, prefer_fast=False,
                            effort_limit=lim("alt"))
+    for name in ("pos_x", "pos_y"):
+        loops[name] = _with_settling_bound(loops[name], req.of(name))
     gains = replace(base, **{name: loops[name].gains for name in LOOP_NAMES})
     ordered = {name: loops[name] for name in LOOP_NAMES}
     return DesignResult(airframe=vehicle.name, gains=gains, loops=ordered, plants=plants, requirements=req)
@@ -478,4 +547,4 @@ def write_design_plots(result: DesignResult, out_dir) -> list:
 
 
 __all__ = ["DesignResult", "LoopDesign", "METRIC_KEYS", "check_metrics", "closed_loops", "design_airframe",
-           "effort_limit", "explain_misses", "gains_text", "loop_metrics", "save_tuned_gains", "write_design_plots"]
+           "effort_limit", "explain_misses", "gains_text", "settling_bound", "loop_metrics", "save_tuned_gains", "write_design_plots"]

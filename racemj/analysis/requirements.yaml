@@ -4,16 +4,14 @@
 #
 # position: the paper's Table 3 (x-y position loop): rise 0.12-0.35 s, settling 0.42-0.62 s,
 #   overshoot 2-34 %, gain margin >= 14.5 dB (its phase-margin row is not meaningful: >= 30 deg).
-# rate, attitude, altitude: our defaults, set from the actuator up. The rotors follow a thrust command
-#   with the motor time constant tau = 30-45 ms at hover (racemj.analysis.linearize, all 15 frames).
-#   A rate loop can only outrun it by kicking the output on reference steps (derivative on the error);
-#   for a 1 rad/s step that kick exceeds the torque limit (the design's peak_effort check shows it), so
-#   the rate loop keeps its derivative on the measurement and its reference rise is ~tau: rise <= 60 ms,
-#   settling <= 0.25 s. The attitude loop must be separation_min (3x) slower than the rate loop's
-#   reference bandwidth (~50-60 rad/s), i.e. <~ 20 rad/s: rise <= 0.15 s, settling <= 0.5 s (the rate
-#   loop's integral, its zero a decade below crossover, leaves a slow 2 % tail). The x-y
-#   position loop must again be 3x slower than that (<~ 6 rad/s), which is why it cannot reach Table 3's
-#   rise and settling times: `racemj design` reports that trade-off loop by loop.
+# rate, attitude, altitude: our defaults. Racing quads run body-rate loops with closed-loop
+#   bandwidths of ~100 rad/s; the attitude loop must be separation_min (3x) slower than the rate loop
+#   and 3x faster than the position loop it serves, so Table 3's position rise time asks for an attitude
+#   rise <~ 0.1 s and a rate rise <~ 0.04 s. The rotors follow a thrust command with a 30-45 ms time
+#   constant at hover (racemj.analysis.linearize), so the rate loop gets there by feedback alone: its
+#   derivative stays on the measurement (a derivative on the error would kick the output past the
+#   torque limit on a 1 rad/s step, which the design's peak_effort check reports) and is kept light
+#   (Kd ~ 0.2-0.3 Kp tau), which leaves the reference response well damped instead of overdamped.
 #   Margins 6 dB / 45 deg are the classic robust-design floor; overshoot kept small so the inner
 #   loops look like clean first-order lags to the outer loops.
 # design_step: the reference step (rad/s, rad, m, m) for which the loop must stay linear: the peak of
@@ -24,15 +22,15 @@ separation_min: 3.0   # closed-loop bandwidth: inner >= separation_min x outer (
 loops:
   rate:
     design_step: 1.0
-    rise_time_s: [0.005, 0.06]
-    settling_time_s: [null, 0.25]
+    rise_time_s: [0.005, 0.04]
+    settling_time_s: [null, 0.15]
     overshoot_pct: [0.0, 20.0]
     gain_margin_db_min: 6.0
     phase_margin_deg_min: 45.0
   attitude:
     design_step: 0.2
-    rise_time_s: [0.02, 0.15]
-    settling_time_s: [null, 0.5]
+    rise_time_s: [0.02, 0.12]
+    settling_time_s: [null, 0.3]
     overshoot_pct: [0.0, 15.0]
     gain_margin_db_min: 6.0
     phase_margin_deg_min: 45.0
