@@ -89,6 +89,14 @@ def test_roll_rate_step_nonlinear_matches_linear(sy250):
     assert nl["Overshoot"] == pytest.approx(lin["Overshoot"], rel=0.2, abs=2.0)  # abs: % points near 0
 
 
+def _com_x(sim) -> np.ndarray:
+    """World x of the centre of mass along the trace (the point the x–y loops act on), m."""
+    tr, c = sim.trace, sim.geometry.com_B
+    w, qx, qy, qz = (tr[:, T_COL[k]] for k in ("qw", "qx", "qy", "qz"))
+    return (tr[:, T_COL["x"]] + (1 - 2 * (qy * qy + qz * qz)) * c[0] + 2 * (qx * qy - w * qz) * c[1]
+            + 2 * (qx * qz + w * qy) * c[2])
+
+
 def test_position_step_nonlinear_matches_linear(sy250):
     import control
 
@@ -99,16 +107,30 @@ def test_position_step_nonlinear_matches_linear(sy250):
     sim.set_command(MODE_POSITION, (step, 0.0, 2.0, 0.0))
     sim.step(3000, trace_every=1)
     t = sim.trace[:, T_COL["t"]]
-    x = sim.trace[:, T_COL["x"]]
-    nl = _step_info(t, x, step)
+    nl = _step_info(t, _com_x(sim), step)
     resp = control.step_response(result.loops["pos_x"].closed_loop, t)
     lin = _step_info(resp.time, np.squeeze(resp.outputs), 1.0)
-    assert nl["RiseTime"] == pytest.approx(lin["RiseTime"], rel=0.2)  # measured 0.57 s vs 0.55 s
-    # Overshoot: measured 6.0 % (nonlinear) vs 8.3 % (linear). The linear x–y model over-predicts it by
-    # ~2 points at every step size down to 5 cm (6.6 % there, no saturation anywhere), while the rate
-    # and attitude steps match to 0.1 point / 3 % — a model error of the position plant, not saturation.
-    # Asserted: within 20 % or 2.5 points.
-    assert nl["Overshoot"] == pytest.approx(lin["Overshoot"], rel=0.2, abs=2.5)
+    # measured on SY250: rise 0.578 s vs 0.553 s, overshoot 6.65 % vs 8.35 % (20 % of 8.35 is 1.67 points;
+    # at a 5 cm step, with nothing saturating, 7.3 % vs 8.35 %). The x–y loops act on the centre of mass:
+    # the frame origin sits 24 mm below it and, measured there, a tilt moves it back by h·θ (a zero pair
+    # at ±√(g/h), one in the right half plane), which the plant of the design does not contain.
+    assert nl["RiseTime"] == pytest.approx(lin["RiseTime"], rel=0.2)
+    assert nl["Overshoot"] == pytest.approx(lin["Overshoot"], rel=0.2, abs=2.0)  # abs: % points
+
+
+def test_origin_lever_is_a_right_half_plane_zero(sy250):
+    # The frame origin is h below the centre of mass: x_origin = x_com − h·θ, so its plant has zeros at
+    # ±√(g/h). Independent check of the model against the compiled geometry.
+    import control
+
+    from racemj.conventions import GRAVITY
+
+    _, sim, result = sy250
+    h = result.plants.com_height
+    assert h == pytest.approx(sim.geometry.com_B[2]) and 0.015 < h < 0.035  # battery on top: COM above
+    P = result.plants.position_plant(result.loops["att_pitch"].closed_loop, at_origin=True)
+    zeros = control.zeros(P)
+    assert np.min(np.abs(zeros - math.sqrt(GRAVITY / h))) < 1e-3 * math.sqrt(GRAVITY / h)
 
 
 def test_hover_holds_and_impulse_is_rejected(sy250):

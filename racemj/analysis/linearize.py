@@ -20,8 +20,11 @@ Two independent routes, checked against each other in the tests:
                         (which jumps with the voltage) rather than the rotor drag, b = K_t K_e/R,
                         c = 2 k_Q Ω
       attitude          θ/θ_cmd-rate = T_rate(s) e^{−s T_att/2} / s        (closed rate loop / s)
-      x–y position      x/a_cmd    = T_att(s)·(1/g)·g e^{−s T_pos/2} / s²  (the attitude loop
-                        turns a desired acceleration a into a tilt a/g; the tilt gives g·tilt)
+      x–y position      x/a_cmd    = T_att(s) e^{−s T_pos/2} / s²   (the attitude loop turns a
+                        desired acceleration a into a tilt θ = a/g, which accelerates the centre of
+                        mass, the point the loops act on, by g·θ; ``position_plant(..., at_origin=True)``
+                        gives the frame origin's instead, h below it: 1/s² − h/g, a zero pair at
+                        ±√(g/h) ≈ ±20 rad/s, one in the right half plane)
       altitude          z/a_cmd    = M(s) e^{−s T_alt/2} / s²   (the loop outputs a specific
                         force in m/s², multiplied by the mass before the mixer, so 1/(m s²) · m)
 
@@ -147,6 +150,8 @@ class LoopPlants:
         dt: physics step, s.  t_rate, t_att, t_pos, t_alt: loop sample times, s.
         t_actuation: delay from a rate-loop command to the hinge torque (dt + L/R), s.
         rotor_inertia: hinge-axis rotor inertia, kg·m².  hover_speed: mean hover Ω, rad/s.
+        com_height: height of the centre of mass above the frame's origin, m (the x–y loops act on the
+            centre of mass; see :meth:`position_plant`).
     """
 
     name: str
@@ -162,6 +167,7 @@ class LoopPlants:
     t_actuation: float
     rotor_inertia: float
     hover_speed: float
+    com_height: float = 0.0
 
     # -- building blocks ------------------------------------------------------------------------------------
     @staticmethod
@@ -194,11 +200,16 @@ class LoopPlants:
 
         return rate_closed_loop * self.delay(0.5 * self.t_att) * control.tf([1.0], [1.0, 0.0])
 
-    def position_plant(self, attitude_closed_loop):
-        """x (or y) / commanded acceleration (m per m/s²): tilt a/g through the closed attitude loop, g·tilt, 1/s²."""
+    def position_plant(self, attitude_closed_loop, at_origin: bool = False):
+        """x (or y) of the centre of mass / commanded acceleration (m per m/s²): tilt a/g through the closed
+        attitude loop, g·tilt, 1/s². ``at_origin``: of the frame origin, less its lever ``h·tilt``."""
         import control
 
-        return attitude_closed_loop * self.delay(0.5 * self.t_pos) * control.tf([1.0], [1.0, 0.0, 0.0])
+        from ..conventions import GRAVITY
+
+        h = self.com_height if at_origin else 0.0
+        return attitude_closed_loop * self.delay(0.5 * self.t_pos) * control.tf([-h / GRAVITY, 0.0, 1.0],
+                                                                                  [1.0, 0.0, 0.0])
 
     def altitude_plant(self):
         """z / commanded vertical specific force (m per m/s²): motor lag, hold, 1/s² (mass cancels)."""
@@ -229,7 +240,8 @@ def loop_plants(sim, gains=None) -> LoopPlants:
     return LoopPlants(name=sim.vehicle.name, mass=float(sim.geometry.mass), inertia=inertia, tau_motor=tau,
                       yaw_lead=(b + c) / c, dt=sim.dt, t_rate=n_rate * sim.dt, t_att=n_att * sim.dt,
                       t_pos=n_pos * sim.dt, t_alt=n_alt * sim.dt,
-                      t_actuation=sim.dt + motor.inductance / motor.resistance, rotor_inertia=J, hover_speed=omega)
+                      t_actuation=sim.dt + motor.inductance / motor.resistance, rotor_inertia=J, hover_speed=omega,
+                      com_height=float(sim.geometry.com_B[2]))
 
 
 def analytic_rate_jacobian(sim, rotor_speed: np.ndarray) -> np.ndarray:

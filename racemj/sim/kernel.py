@@ -167,6 +167,21 @@ def _thrusts_to_throttles(P, S, qvel) -> None:
 
 
 @njit(cache=True)
+def _com_xy(qpos, P) -> tuple[float, float]:
+    """World x, y of the centre of mass, m: frame origin + R(q)·com_B (first two rows of R)."""
+    w = qpos[3]
+    qx = qpos[4]
+    qy = qpos[5]
+    qz = qpos[6]
+    cx = P[P_COM_X]
+    cy = P[P_COM_Y]
+    cz = P[P_COM_Z]
+    x = qpos[0] + (1.0 - 2.0 * (qy * qy + qz * qz)) * cx + 2.0 * (qx * qy - w * qz) * cy + 2.0 * (qx * qz + w * qy) * cz
+    y = qpos[1] + 2.0 * (qx * qy + w * qz) * cx + (1.0 - 2.0 * (qx * qx + qz * qz)) * cy + 2.0 * (qy * qz - w * qx) * cz
+    return x, y
+
+
+@njit(cache=True)
 def controller_tick(k, P, S, C, mode, qpos, qvel, gains, pid, mixer, pilot_p, pilot_out, waypoints, gates,
                     v_turn, splits, seg, hover_v, hover_t) -> None:
     """The cascade at physics step ``k``: each loop runs when its divider divides ``k``."""
@@ -209,8 +224,12 @@ def controller_tick(k, P, S, C, mode, qpos, qvel, gains, pid, mixer, pilot_p, pi
             vx_cmd = C[0]
             vy_cmd = C[1]
         if mode == MODE_POSITION:
-            ax = pid_step(gains[POS_X], pid[POS_X], C[0], x, dt_pos)
-            ay = pid_step(gains[POS_Y], pid[POS_Y], C[1], y, dt_pos)
+            # the x–y loops act on the centre of mass (the frame origin sits h ≈ 25 mm below it, and a
+            # tilt θ would move a measured origin back by h·θ: a right-half-plane zero at √(g/h)); the
+            # estimator's lever-arm compensation, as flight stacks do for an offset IMU
+            x_com, y_com = _com_xy(qpos, P)
+            ax = pid_step(gains[POS_X], pid[POS_X], C[0], x_com, dt_pos)
+            ay = pid_step(gains[POS_Y], pid[POS_Y], C[1], y_com, dt_pos)
         else:
             # velocity tracking: a = k_v (v_cmd − v), the pilot's (or the velocity mode's) gain
             ax = pilot_p[P_VELOCITY_GAIN] * (vx_cmd - qvel[0])

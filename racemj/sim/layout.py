@@ -22,8 +22,10 @@ CMD_SIZE = 4
 (P_DT, P_MASS, P_KE, P_R, P_L, P_I0, P_KT, P_KQ, P_BEM, P_RHO, P_AREA, P_IDLE, P_CELLS, P_CAPACITY, P_RINT,
  P_CDA_X, P_CDA_Y, P_CDA_Z, P_FRAME_BODY, P_ROTOR_BODY, P_N_RATE, P_N_ATT, P_N_POS, P_N_ALT, P_MAX_TILT,
  P_TILT_CRASH, P_RATE_CRASH, P_GROUND_Z, P_DRONE_RADIUS, P_TRACE_EVERY, P_TIMEOUT_STEPS, P_PASSES,
- P_V_HOVER_INFLOW, P_SPEED_LIMIT, P_T_MIN) = range(35)
-P_SIZE = 35
+ P_V_HOVER_INFLOW, P_SPEED_LIMIT, P_T_MIN, P_COM_X, P_COM_Y, P_COM_Z) = range(38)
+P_SIZE = 38
+
+# P_COM_X..Z: centre of mass in the frame body's axes (m); the x–y position loops act on its position.
 
 # P_PASSES: waypoint passes that complete a pilot run (laps × waypoints + 1: the start gate twice).
 

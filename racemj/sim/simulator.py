@@ -189,6 +189,7 @@ class Simulator:
         P[P_TIMEOUT_STEPS] = np.inf
         P[P_V_HOVER_INFLOW] = hover_induced_velocity(self.geometry.mass * GRAVITY / 4, AIR_DENSITY, pp.disc_area)
         P[P_SPEED_LIMIT] = 150.0
+        P[P_COM_X:P_COM_Z + 1] = self.geometry.com_B
         return P
 
     def _set_track(self, track: Track | None) -> None:
