@@ -24,7 +24,6 @@ from ..control.allocation import mix
 from ..control.attitude import attitude_error_rates, quat_to_rotmat, quat_to_rpy, thrust_vector_to_attitude
 from ..control.gains import ALT, ATT_ROLL, POS_X, POS_Y, RATE_PITCH, RATE_ROLL, RATE_YAW
 from ..control.pid import pid_reset, pid_step
-from ..conventions import GRAVITY
 from ..guidance.params import P_VELOCITY_GAIN
 from ..guidance.pilot import EVENT_GATE, EVENT_MISS, EVENT_REACHED, OUT_SPEED, OUT_VX, OUT_VY, OUT_Z_REF, \
     OUT_PSI_REF, pilot_update
