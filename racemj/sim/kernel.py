@@ -21,7 +21,7 @@ import numpy as np
 from numba import njit
 
 from ..control.allocation import mix
-from ..control.attitude import attitude_error_rates, quat_to_rotmat, quat_to_rpy, thrust_vector_to_attitude
+from ..control.attitude import attitude_error_rates, quat_to_rpy, thrust_vector_to_attitude
 from ..control.gains import ALT, ATT_ROLL, POS_X, POS_Y, RATE_PITCH, RATE_ROLL, RATE_YAW
 from ..control.pid import pid_reset, pid_step
 from ..guidance.params import P_VELOCITY_GAIN
@@ -58,14 +58,27 @@ def steady_voltage(thrust: float, P: np.ndarray) -> float:
 
 
 @njit(cache=True)
+def _rotmat(qpos):
+    """Entries r00 … r22 of the body → world rotation of the quaternion ``qpos[3:7]`` (w, x, y, z),
+    normalised here; nine scalars rather than a (3, 3) array, so nothing is allocated per step."""
+    n = math.sqrt(qpos[3] * qpos[3] + qpos[4] * qpos[4] + qpos[5] * qpos[5] + qpos[6] * qpos[6])
+    w = qpos[3] / n
+    x = qpos[4] / n
+    y = qpos[5] / n
+    z = qpos[6] / n
+    return (1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),
+            2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x),
+            2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y))
+
+
+@njit(cache=True)
 def propulsion_step(P, spin, r_rotor_B, qpos, qvel, xfrc, ctrl, S, soc_tab, volt_tab) -> None:
     """Motors, battery, rotor aerodynamics and body drag for one step; writes ``ctrl`` and ``xfrc``.
 
     Reads the throttles from ``S[S_THROTTLE:+4]`` and the rotor speeds from the hinge velocities.
     """
     dt = P[P_DT]
-    R = np.empty((3, 3))
-    quat_to_rotmat(qpos[3:7], R)
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = _rotmat(qpos)
     vbatt = S[S_VBATT]
     i_total = 0.0
     for j in range(4):
@@ -92,9 +105,9 @@ def propulsion_step(P, spin, r_rotor_B, qpos, qvel, xfrc, ctrl, S, soc_tab, volt
     wx = qvel[3]
     wy = qvel[4]
     wz = qvel[5]
-    zx = R[0, 2]
-    zy = R[1, 2]
-    zz = R[2, 2]
+    zx = r02
+    zy = r12
+    zz = r22
     body = int(P[P_ROTOR_BODY])
     for j in range(4):
         rx = r_rotor_B[j, 0]
@@ -103,9 +116,9 @@ def propulsion_step(P, spin, r_rotor_B, qpos, qvel, xfrc, ctrl, S, soc_tab, volt
         cx = wy * rz - wz * ry
         cy = wz * rx - wx * rz
         cz = wx * ry - wy * rx
-        vx = qvel[0] + R[0, 0] * cx + R[0, 1] * cy + R[0, 2] * cz
-        vy = qvel[1] + R[1, 0] * cx + R[1, 1] * cy + R[1, 2] * cz
-        vz = qvel[2] + R[2, 0] * cx + R[2, 1] * cy + R[2, 2] * cz
+        vx = qvel[0] + r00 * cx + r01 * cy + r02 * cz
+        vy = qvel[1] + r10 * cx + r11 * cy + r12 * cz
+        vz = qvel[2] + r20 * cx + r21 * cy + r22 * cz
         v_ax = vx * zx + vy * zy + vz * zz
         px = vx - v_ax * zx
         py = vy - v_ax * zy
@@ -126,18 +139,18 @@ def propulsion_step(P, spin, r_rotor_B, qpos, qvel, xfrc, ctrl, S, soc_tab, volt
         xfrc[b, 5] = -spin[j] * q_drag * zz
 
     # body drag F_B,i = −½ ρ CdA_i |v| v_B,i, applied at the frame's centre of mass
-    vbx = R[0, 0] * qvel[0] + R[1, 0] * qvel[1] + R[2, 0] * qvel[2]
-    vby = R[0, 1] * qvel[0] + R[1, 1] * qvel[1] + R[2, 1] * qvel[2]
-    vbz = R[0, 2] * qvel[0] + R[1, 2] * qvel[1] + R[2, 2] * qvel[2]
+    vbx = r00 * qvel[0] + r10 * qvel[1] + r20 * qvel[2]
+    vby = r01 * qvel[0] + r11 * qvel[1] + r21 * qvel[2]
+    vbz = r02 * qvel[0] + r12 * qvel[1] + r22 * qvel[2]
     speed = math.sqrt(vbx * vbx + vby * vby + vbz * vbz)
     k = -0.5 * P[P_RHO] * speed
     fbx = k * P[P_CDA_X] * vbx
     fby = k * P[P_CDA_Y] * vby
     fbz = k * P[P_CDA_Z] * vbz
     f = int(P[P_FRAME_BODY])
-    xfrc[f, 0] = R[0, 0] * fbx + R[0, 1] * fby + R[0, 2] * fbz
-    xfrc[f, 1] = R[1, 0] * fbx + R[1, 1] * fby + R[1, 2] * fbz
-    xfrc[f, 2] = R[2, 0] * fbx + R[2, 1] * fby + R[2, 2] * fbz
+    xfrc[f, 0] = r00 * fbx + r01 * fby + r02 * fbz
+    xfrc[f, 1] = r10 * fbx + r11 * fby + r12 * fbz
+    xfrc[f, 2] = r20 * fbx + r21 * fby + r22 * fbz
 
 
 @njit(cache=True)
@@ -168,16 +181,11 @@ def _thrusts_to_throttles(P, S, qvel) -> None:
 @njit(cache=True)
 def _com_xy(qpos, P) -> tuple[float, float]:
     """World x, y of the centre of mass, m: frame origin + R(q)·com_B (first two rows of R)."""
-    w = qpos[3]
-    qx = qpos[4]
-    qy = qpos[5]
-    qz = qpos[6]
+    r00, r01, r02, r10, r11, r12, _, _, _ = _rotmat(qpos)
     cx = P[P_COM_X]
     cy = P[P_COM_Y]
     cz = P[P_COM_Z]
-    x = qpos[0] + (1.0 - 2.0 * (qy * qy + qz * qz)) * cx + 2.0 * (qx * qy - w * qz) * cy + 2.0 * (qx * qz + w * qy) * cz
-    y = qpos[1] + 2.0 * (qx * qy + w * qz) * cx + (1.0 - 2.0 * (qx * qx + qz * qz)) * cy + 2.0 * (qy * qz - w * qx) * cz
-    return x, y
+    return qpos[0] + r00 * cx + r01 * cy + r02 * cz, qpos[1] + r10 * cx + r11 * cy + r12 * cz
 
 
 @njit(cache=True)
@@ -265,11 +273,7 @@ def controller_tick(k, P, S, C, mode, qpos, qvel, gains, pid, mixer, pilot_p, pi
         S[S_TAU] = pid_step(gains[RATE_ROLL], pid[RATE_ROLL], S[S_RATE_REF], qvel[3], dt_rate)
         S[S_TAU + 1] = pid_step(gains[RATE_PITCH], pid[RATE_PITCH], S[S_RATE_REF + 1], qvel[4], dt_rate)
         S[S_TAU + 2] = pid_step(gains[RATE_YAW], pid[RATE_YAW], S[S_RATE_REF + 2], qvel[5], dt_rate)
-        wrench = np.empty(4)
-        wrench[0] = S[S_COLLECTIVE]
-        wrench[1] = S[S_TAU]
-        wrench[2] = S[S_TAU + 1]
-        wrench[3] = S[S_TAU + 2]
+        wrench = S[S_COLLECTIVE:S_COLLECTIVE + 4]  # [T, τx, τy, τz]: contiguous slots, a view (no allocation)
         vbatt = max(S[S_VBATT], 1e-3)
         eff = 1.0
         for j in range(4):
