@@ -7,10 +7,10 @@ import math
 
 _HELP = """Tune every PID loop of an airframe's cascade (rate -> attitude -> x-y position, altitude) on
 its hover plants with python-control, and report per loop: rise time, settling time, overshoot,
-peak time, gain margin, phase margin and closed-loop bandwidth, each against its requirement.
-peak controller effort for the requirement's design step (it must not saturate), each against its
-requirement. For every miss it names the closest candidate of the search that meets that requirement
-and what that candidate misses instead (the trade-off that blocks it).
+peak time, gain margin, phase margin, closed-loop bandwidth and the peak controller output for the
+requirement's design step (it must not saturate), each against its requirement. For every miss it
+names the closest candidate of the search that meets that requirement and what that candidate misses
+instead (the trade-off that blocks it).
 Requirements: racemj/analysis/requirements.yaml (x-y position = the paper's Table 3), or --requirements.
 Exit status 0 when every loop of every airframe passes, 1 when some loop misses, 2 on bad input."""
 
