@@ -41,8 +41,6 @@ METRIC_KEYS = ("rise_time_s", "settling_time_s", "overshoot_pct", "peak_time_s",
                "phase_margin_deg", "bandwidth_rad_s", "peak_effort")
 """Metrics per loop; ``peak_effort`` is the peak |controller output| for the requirement's ``design_step``
 (N·m for rate loops, rad/s for attitude, m/s² for position and altitude)."""
-_INNER_OF = {"att_roll": "rate_roll", "att_pitch": "rate_pitch", "att_yaw": "rate_yaw",
-             "pos_x": "att_pitch", "pos_y": "att_roll"}
 _MARGIN_BUFFER_DB = 2.0
 _MARGIN_BUFFER_DEG = 5.0
 _RATE_N = 500.0  # rate-loop derivative filter, rad/s (N dt = 0.5 at 1 kHz: the filter's lag stays small at crossover)
@@ -322,9 +320,9 @@ def effort_limit(name: str, gains: CascadeGains) -> float:
     g = gains.loop(name)
     limit = min(-g.out_min, g.out_max)
     if name in ("pos_x", "pos_y"):
-        from ..conventions import GRAVITY
+        from ..control.attitude import tilt_acceleration_limit
 
-        limit = min(limit, GRAVITY * math.tan(gains.max_tilt))
+        limit = min(limit, tilt_acceleration_limit(gains.max_tilt))
     return float(limit)
 
 
@@ -426,16 +424,22 @@ def design_airframe(vehicle, requirements: Requirements | None = None, *, sim=No
                                                         (0.2, 0.25, 0.3, 0.4, 0.5, 0.75, 1.0)),
                           plants.rate_plant(0), req.of("rate_roll"), None, sep, 0.3, prefer_fast=True,
                           effort_limit=lim("rate_roll") / max(1.0, pitch_factor))
+    def attitude(name, inner: LoopDesign) -> LoopDesign:
+        return _choose(name, _attitude_candidates(name, base.loop(name)), plants.attitude_plant(inner.closed_loop),
+                       req.of(name), inner.metrics["bandwidth_rad_s"], sep, 1.0, prefer_fast=True,
+                       effort_limit=lim(name))
+
     # inner to outer with backtracking: of the rate designs that pass, the first (best-ranked) whose
     # attitude loop can then pass too (a faster rate loop with thin margins can leave it no room)
-    att_req = req.of("att_roll")
-    for rate in [d for d in rate_ranked if d.passed][:_BACKTRACK] or rate_ranked[:1]:
-        att = _choose("att_roll", _attitude_candidates("att_roll", base.att_roll),
-                      plants.attitude_plant(rate.closed_loop), att_req, rate.metrics["bandwidth_rad_s"], sep, 1.0,
-                      prefer_fast=True, effort_limit=lim("att_roll"))
+    for rate in [d for d in rate_ranked if d.passed][:_BACKTRACK]:
+        att = attitude("att_roll", rate)
         if att.passed:
             break
-    loops["rate_roll"] = rate_ranked[0] if not att.passed else rate
+    else:
+        rate = rate_ranked[0]
+        att = attitude("att_roll", rate)
+    loops["rate_roll"] = rate
+    loops["att_roll"] = att
     loops["rate_pitch"] = _scaled(loops["rate_roll"], "rate_pitch", pitch_factor,
                                   plants.rate_plant(1), req.of("rate_pitch"), None, sep, lim("rate_pitch"))
     # yaw: the frame feels the motor torque directly (lead in the plant), so little derivative is needed
@@ -443,11 +447,7 @@ def design_airframe(vehicle, requirements: Requirements | None = None, *, sim=No
                                                              (0.0, 0.25)),
                                 plants.rate_plant(2), req.of("rate_yaw"), None, sep, 0.3, prefer_fast=True,
                                 effort_limit=lim("rate_yaw"))
-    for name in ("att_roll", "att_yaw"):
-        inner = _INNER_OF[name]
-        loops[name] = _choose(name, _attitude_candidates(name, base.loop(name)),
-                              plants.attitude_plant(loops[inner].closed_loop), req.of(name),
-                              bw(inner), sep, 1.0, prefer_fast=True, effort_limit=lim(name))
+    loops["att_yaw"] = attitude("att_yaw", loops["rate_yaw"])
     loops["att_pitch"] = _scaled(loops["att_roll"], "att_pitch", 1.0, plants.attitude_plant(loops["rate_pitch"].closed_loop),
                                  req.of("att_pitch"), bw("rate_pitch"), sep, lim("att_pitch"))
     loops["pos_x"] = _choose("pos_x", _second_order_candidates("pos_x", base.pos_x, (2.0, 20.0),

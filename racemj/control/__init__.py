@@ -7,7 +7,7 @@ simulator loop. Frames, units and motor numbering follow :mod:`racemj.convention
 
 from .allocation import allocation_matrix, hover_thrusts, mix, mixer_matrix
 from .attitude import (attitude_error_rates, euler_rates_to_body_rates, quat_to_rotmat, quat_to_rpy,
-                       rpy_to_quat, thrust_vector_to_attitude)
+                       rpy_to_quat, thrust_vector_to_attitude, tilt_acceleration_limit)
 from .gains import (DEFAULT_GAINS, LOOP_NAMES, CascadeGains, check_loop_rates, gains_from_dict, gains_to_dict,
                     load_gains, load_reference_paper_gains, save_gains)
 from .pid import (PID_GAINS_SIZE, PID_STATE_SIZE, PIDGains, new_pid_state, pid_reset, pid_step, pid_step_angle,
@@ -18,5 +18,5 @@ __all__ = [
     "allocation_matrix", "attitude_error_rates", "check_loop_rates", "euler_rates_to_body_rates",
     "gains_from_dict", "gains_to_dict", "hover_thrusts", "load_gains", "load_reference_paper_gains", "mix",
     "mixer_matrix", "new_pid_state", "pid_reset", "pid_step", "pid_step_angle", "pid_tf", "pid_transfer_function",
-    "quat_to_rotmat", "quat_to_rpy", "rpy_to_quat", "save_gains", "thrust_vector_to_attitude", "wrap_angle",
+    "quat_to_rotmat", "quat_to_rpy", "rpy_to_quat", "save_gains", "thrust_vector_to_attitude", "tilt_acceleration_limit", "wrap_angle",
 ]

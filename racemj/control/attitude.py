@@ -81,6 +81,14 @@ def rpy_to_quat(roll: float, pitch: float, yaw: float, out: np.ndarray) -> None:
     out[3] = sign * (cr * cp * sy - sr * sp * cy)
 
 
+def tilt_acceleration_limit(max_tilt: float) -> float:
+    """Largest horizontal acceleration in level flight at tilt ``max_tilt`` (rad): ``g·tan(max_tilt)``, m/s².
+
+    What :func:`thrust_vector_to_attitude` lets an x–y command have when the vertical specific force is g.
+    """
+    return GRAVITY * math.tan(max_tilt)
+
+
 @numba.njit(cache=True)
 def thrust_vector_to_attitude(a_des_W: np.ndarray, yaw_ref: float, max_tilt: float) -> tuple[float, float, float]:
     """Map a desired acceleration to ``(roll_ref, pitch_ref, collective_accel)`` at heading ``yaw_ref``.

@@ -16,6 +16,7 @@ import numpy as np
 
 from ..airframe.mass import assembly_mass
 from ..control.allocation import allocation_matrix, mixer_matrix
+from ..control.attitude import tilt_acceleration_limit
 from ..control.gains import DEFAULT_GAINS, POS_X, POS_Y, CascadeGains, load_gains
 from ..control.pid import OUT_MAX, OUT_MIN, PID_STATE_SIZE
 from ..conventions import AIR_DENSITY, GRAVITY
@@ -141,7 +142,7 @@ class Simulator:
         self.gain_rows = self.gains.as_array()
         # the x–y position loops' acceleration is cut by the tilt limit after the PID; tighten their output
         # limits to that acceleration so the anti-windup clamp sees the saturation that really happens
-        a_tilt = GRAVITY * math.tan(min(self.gains.max_tilt, self.pilot.max_tilt))
+        a_tilt = tilt_acceleration_limit(min(self.gains.max_tilt, self.pilot.max_tilt))
         for row in (POS_X, POS_Y):
             self.gain_rows[row, OUT_MIN] = max(self.gain_rows[row, OUT_MIN], -a_tilt)
             self.gain_rows[row, OUT_MAX] = min(self.gain_rows[row, OUT_MAX], a_tilt)
