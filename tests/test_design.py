@@ -170,7 +170,7 @@ def test_large_step_does_not_wind_up(sy250):
     # A 10 m step is tilt-limited most of the way (55° pilot tilt = 14 m/s²). The x–y loops' output limits
     # are cut to that acceleration, so a clamp would stop an integral while the tilt saturates, and the
     # integral is bounded at 0.5 m/s² (SY250's tuned x–y loop is PD: nothing to wind up). What remains is
-    # the braking being tilt-limited too: measured 12 % overshoot, on target (< 1 mm) from 4 s on.
+    # the braking being tilt-limited too: measured 12.6 % overshoot, within 4 mm at 4 s and 0.1 mm at 6 s.
     # Bounds asserted: 15 % overshoot, within 1 cm after 6 s.
     assert x.max() < 10.0 * 1.15
     assert abs(x[-1] - 10.0) < 0.01
@@ -194,7 +194,7 @@ def test_full_impulse_tumbles_and_recovers(sy250):
     qx, qy = tr[:, T_COL["qx"]], tr[:, T_COL["qy"]]
     tilt = np.degrees(np.arccos(np.clip(1 - 2 * (qx ** 2 + qy ** 2), -1, 1)))
     assert tilt.max() > 170.0  # it really tumbles (inverted at least once)
-    # measured on SY250: level (tilt < 5°) for good after 2.2 s, 3.6 m of height lost, back within 6 cm
+    # measured on SY250: level (tilt < 5°) for good after 2.25 s, 3.6 m of height lost, back within 6 cm
     # of the hover point after 4 s; bounds: level by 3.5 s, less than 6 m lost, within 0.2 m at the end
     assert t[np.nonzero(tilt > 5.0)[0][-1]] < 3.5
     assert tr[:, T_COL["z"]].min() > 4.0

@@ -103,7 +103,7 @@ def test_position_hold_and_determinism(sy250):
         sim.step(3000)
         out.append((sim.data.qpos.copy(), sim.S[S_THRUST:S_THRUST + 4].copy()))
     assert np.array_equal(out[0][0], out[1][0]) and np.array_equal(out[0][1], out[1][1])  # bit-identical
-    assert np.linalg.norm(out[0][0][:3] - [0.5, -0.3, 1.2]) < 0.02  # measured 1.8 mm after 3 s
+    assert np.linalg.norm(out[0][0][:3] - [0.5, -0.3, 1.2]) < 0.02  # measured 1.6 mm after 3 s
 
 
 def test_frame_that_cannot_hover_is_rejected(tmp_path):
