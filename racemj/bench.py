@@ -14,7 +14,7 @@ import mujoco
 import numpy as np
 from numba import njit
 
-from .sim.layout import MODE_PILOT, MODE_THROTTLE, P_PASSES, P_TIMEOUT_STEPS
+from .sim.state import Mode
 from .sim.mjlib import mj_step_c
 from .sim.simulator import Simulator
 from .tracks import load_track
@@ -61,19 +61,17 @@ def bench_step(airframe: str = "SY250", track: str = "square", steps: int = 200_
 
     def open_loop(n):
         sim.reset((0, 0, 50))
-        sim.set_command(MODE_THROTTLE, sim.trim.throttle)
-        sim.check_exit = False
+        sim.set_command(Mode.THROTTLE, sim.trim.throttle)
+        sim.set_check_exit(False)
         sim.step(n)
-        sim.check_exit = True
+        sim.set_check_exit(True)
 
     def full_stack(n):
         sim.reset(load_track(track).start_position_W, load_track(track).start_yaw)
-        sim.set_command(MODE_PILOT)
-        sim.P[P_PASSES] = 1e9  # keep flying laps: timing, not racing
-        sim.P[P_TIMEOUT_STEPS] = np.inf
-        sim.check_exit = False
+        sim.set_command(Mode.PILOT)
+        sim.set_check_exit(False)  # keep flying laps: timing, not racing
         sim.step(n)
-        sim.check_exit = True
+        sim.set_check_exit(True)
 
     out = {"airframe": airframe, "track": track, "steps": steps,
            "bare_mj_step_python_loop": _rate(bare_python, steps // 2),

@@ -12,7 +12,7 @@ from racemj.analysis.design import design_airframe
 from racemj.analysis.linearize import analytic_rate_jacobian, linearize_hover, loop_plants, spin_axis_inertia
 from racemj.analysis.requirements import load_requirements, requirements_from_dict
 from racemj.errors import RacemjError
-from racemj.sim.layout import MODE_POSITION, MODE_RATE, T_COL
+from racemj.sim.state import T_COL, Mode
 from racemj.sim.simulator import Simulator
 from racemj.vehicle import load_vehicle
 
@@ -77,7 +77,7 @@ def test_roll_rate_step_nonlinear_matches_linear(sy250):
     sim = Simulator(vehicle, gains=result.gains)
     sim.reset((0, 0, 5.0))
     step = 2.0
-    sim.set_command(MODE_RATE, (step, 0.0, 0.0, float(sim.trim.thrust.sum())))
+    sim.set_command(Mode.RATE, (step, 0.0, 0.0, float(sim.trim.thrust.sum())))
     sim.step(400, trace_every=1)
     t = sim.trace[:, T_COL["t"]]
     p = sim.trace[:, T_COL["p"]]
@@ -104,7 +104,7 @@ def test_position_step_nonlinear_matches_linear(sy250):
     sim = Simulator(vehicle, gains=result.gains)
     sim.reset((0, 0, 2.0))
     step = 1.0
-    sim.set_command(MODE_POSITION, (step, 0.0, 2.0, 0.0))
+    sim.set_command(Mode.POSITION, (step, 0.0, 2.0, 0.0))
     sim.step(3000, trace_every=1)
     t = sim.trace[:, T_COL["t"]]
     nl = _step_info(t, _com_x(sim), step)
@@ -137,7 +137,7 @@ def test_hover_holds_and_impulse_is_rejected(sy250):
     vehicle, _, result = sy250
     sim = Simulator(vehicle, gains=result.gains)
     sim.reset((0, 0, 1.0))
-    sim.set_command(MODE_POSITION, (0.0, 0.0, 1.0, 0.0))
+    sim.set_command(Mode.POSITION, (0.0, 0.0, 1.0, 0.0))
     sim.step(2000, trace_every=10)
     dev = np.linalg.norm(sim.trace[:, [T_COL["x"], T_COL["y"], T_COL["z"]]] - [0, 0, 1.0], axis=1)
     assert dev.max() < 0.01  # 1 cm over 2 s
@@ -163,7 +163,7 @@ def test_large_step_does_not_wind_up(sy250):
     vehicle, _, result = sy250
     sim = Simulator(vehicle, gains=result.gains)
     sim.reset((0, 0, 3.0))
-    sim.set_command(MODE_POSITION, (10.0, 0.0, 3.0, 0.0))
+    sim.set_command(Mode.POSITION, (10.0, 0.0, 3.0, 0.0))
     status = sim.step(6000, trace_every=10)
     assert status == 0
     x = sim.trace[:, T_COL["x"]]
@@ -182,9 +182,9 @@ def test_full_impulse_tumbles_and_recovers(sy250):
     # settling time"; what a racer's controller must do is stop the tumble, level out and return.
     vehicle, _, result = sy250
     sim = Simulator(vehicle, gains=result.gains)
-    sim.check_exit = False  # the crash check (2500 °/s) would end the episode at the impulse
+    sim.set_check_exit(False)  # the crash check (2500 °/s) would end the episode at the impulse
     sim.reset((0, 0, 10.0))
-    sim.set_command(MODE_POSITION, (0.0, 0.0, 10.0, 0.0))
+    sim.set_command(Mode.POSITION, (0.0, 0.0, 10.0, 0.0))
     sim.step(200)
     Ixx = sim.geometry.inertia_B[0, 0]
     sim.data.qvel[3] += 0.2 / Ixx

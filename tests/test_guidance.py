@@ -25,7 +25,6 @@ from racemj.guidance import (
     OUT_VX,
     OUT_VY,
     OUT_Z_REF,
-    P_MAX_TILT,
     P_SIZE,
     P_SWITCH_RADIUS,
     P_TOP_SPEED,
@@ -180,11 +179,11 @@ def test_default_pilot_and_packing():
     p = default_pilot()
     assert p == load_pilot()
     assert p.switch_radius == 0.25  # eq 8
-    assert p.max_tilt == pytest.approx(math.radians(55.0)) and p.yaw_rate_limit == pytest.approx(2 * PI)
+    assert not hasattr(p, "max_tilt") and p.yaw_rate_limit == pytest.approx(2 * PI)  # one tilt limit: the gains'
     a = p.as_array()
     assert a.shape == (P_SIZE,) and a.dtype == np.float64
     assert a[P_SWITCH_RADIUS] == p.switch_radius and a[P_TOP_SPEED] == p.top_speed
-    assert a[P_YAW_RATE_LIMIT] == p.yaw_rate_limit and a[P_MAX_TILT] == p.max_tilt
+    assert a[P_YAW_RATE_LIMIT] == p.yaw_rate_limit
 
 
 def test_pilot_from_dict_converts_units_and_keeps_defaults():
@@ -197,9 +196,7 @@ def test_pilot_from_dict_converts_units_and_keeps_defaults():
     ({"top_speed": 10}, "top_speed", "unknown key"),
     ({"top_speed_m_s": -1}, "top_speed_m_s", "> 0"),
     ({"min_turn_speed_m_s": 20, "top_speed_m_s": 10}, "min_turn_speed_m_s", "at most top_speed"),
-    ({"max_tilt_deg": 35, "accel_m_s2": 5, "brake_decel_m_s2": 6, "lateral_accel_limit_m_s2": 8}, "lateral_accel_limit_m_s2",
-     "g*tan"),  # g·tan 35° = 6.87 m/s²
-    ({"max_tilt_deg": 90}, "max_tilt_deg", "below 89"),
+    ({"max_tilt_deg": 55}, "max_tilt_deg", "unknown key"),  # the tilt limit is the controller's (gains)
 ])
 def test_pilot_validation_names_file_and_key(tmp_path, data, key, text):
     import yaml
@@ -214,7 +211,16 @@ def test_pilot_validation_names_file_and_key(tmp_path, data, key, text):
 
 def test_pilot_params_validate_in_code_too():
     with pytest.raises(RacemjError, match="accel_m_s2"):
-        PilotParams(**{**default_pilot().__dict__, "accel": 100.0})
+        PilotParams(**{**default_pilot().__dict__, "accel": -1.0})
+
+
+def test_pilot_accelerations_are_checked_against_the_one_tilt_limit():
+    from racemj.guidance.params import check_pilot_against_tilt
+
+    p = PilotParams(**{**default_pilot().__dict__, "accel": 5.0, "brake_decel": 6.0, "lateral_accel_limit": 8.0})
+    check_pilot_against_tilt(p, math.radians(40.0))  # g·tan 40° = 8.23 m/s²: allowed
+    with pytest.raises(RacemjError, match="lateral_accel_limit_m_s2.*g\\*tan"):
+        check_pilot_against_tilt(p, math.radians(35.0))  # g·tan 35° = 6.87 m/s²
 
 
 def test_turn_speeds_per_waypoint():

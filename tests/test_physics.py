@@ -448,7 +448,7 @@ def test_rotor_thrusts_equals_the_scalar_loop():
 def test_disc_velocity_and_vortex_ring_flag():
     axis = np.array([0.0, math.sin(0.3), math.cos(0.3)])
     v = np.array([3.0, -2.0, 5.0])
-    va, vp = disc_velocity(v, axis)
+    va, vp = disc_velocity(*v, *axis)
     assert va == pytest.approx(v @ axis) and va**2 + vp**2 == pytest.approx(v @ v)
     v_h = 7.0
     assert in_vortex_ring(-5.0, 1.0, v_h)
@@ -481,8 +481,7 @@ def test_body_drag_formula():
     cda = np.array([0.01, 0.02, 0.03])
     v = np.array([3.0, -4.0, 12.0])
     out = np.empty(3)
-    f = body_drag_B(v, cda, RHO, out)
-    assert f is out
+    out = np.array(body_drag_B(*v, *cda, RHO))
     assert out == pytest.approx(-0.5 * RHO * 13.0 * cda * v, rel=1e-14)
     assert out @ v < 0
 
@@ -496,7 +495,7 @@ def test_level_flight_at_55_degrees_settles_near_37_5_m_s():
 
     def forces(v):
         v_w = np.array([v, 0.0, 0.0])
-        f_b = body_drag_B(np.array([v_w @ x_b, 0.0, v_w @ z_b]), cda, RHO, np.empty(3))
+        f_b = body_drag_B(v_w @ x_b, 0.0, v_w @ z_b, *cda, RHO)
         f_w = f_b[0] * x_b + f_b[2] * z_b
         t = (MASS * GRAVITY - f_w[2]) / z_b[2]  # altitude held
         return t * z_b[0] + f_w[0], t
@@ -531,10 +530,11 @@ def test_powertrain_step_closes_the_battery_loop():
     om = np.array([1200.0, 1500.0, 1800.0, 2400.0])
     cur = np.array([5.0, 10.0, -2.0, 20.0])
     start = cur.copy()
-    i_mean, v_m = np.empty(4), np.empty(4)
+    i_mean, v_m, lim = np.empty(4), np.empty(4), np.empty(4)
     soc_t, volt_t = BAT.soc_table, BAT.cell_voltage_table
     vb, ib = powertrain_step(u, om, cur, 0.8, soc_t, volt_t, BAT.cells, BAT.internal_resistance,
-                             ESC.idle_duty, M.k_e, M.resistance, M.inductance, DT, i_mean, v_m)
+                             ESC.idle_duty, ESC.current_limit, M.k_e, M.resistance, M.inductance, DT, i_mean, v_m, lim)
+    assert not lim.any()  # all under the 45 A limit
     # reference: each motor advanced exactly at the returned battery voltage, which must then be
     # the open-circuit voltage minus the sag of the current they draw
     ref = 0.0
@@ -553,11 +553,11 @@ def test_powertrain_with_rotors_settles_on_the_sagged_bench_state():
     # at the sagged voltage V_oc − R_int·I
     n, u = 4, 0.7
     throttle, om, cur = np.full(n, u), np.zeros(n), np.zeros(n)
-    i_mean, v_m = np.empty(n), np.empty(n)
+    i_mean, v_m, lim = np.empty(n), np.empty(n), np.empty(n)
     soc_t, volt_t = BAT.soc_table, BAT.cell_voltage_table
     for _ in range(800):
         vb, ib = powertrain_step(throttle, om, cur, 1.0, soc_t, volt_t, BAT.cells, BAT.internal_resistance,
-                                 ESC.idle_duty, M.k_e, M.resistance, M.inductance, DT, i_mean, v_m)
+                                 ESC.idle_duty, np.inf, M.k_e, M.resistance, M.inductance, DT, i_mean, v_m, lim)
         for j in range(n):
             om[j] += DT / J_ROTOR * (motor_torque(i_mean[j], om[j], M.k_t, M.no_load_current)
                                      - rotor_drag_torque(om[j], PROP.k_q))
@@ -566,3 +566,67 @@ def test_powertrain_with_rotors_settles_on_the_sagged_bench_state():
     assert ib == pytest.approx(n * s.supply_current, rel=1e-5)
     assert vb == pytest.approx(16.8 - BAT.internal_resistance * ib, rel=1e-9)
     assert 14.5 < vb < 16.8  # ~63 A through 30 mΩ
+
+
+# ----------------------------------------------------------------------------- size rule, forward flight, limits
+def test_size_rule_reproduces_the_bench_propeller_and_its_figure_of_merit():
+    from racemj.physics.params import SIZE_RULE_FIGURE_OF_MERIT, size_rule_coefficients
+
+    k_t, k_q = size_rule_coefficients(PROP.diameter, PROP.pitch)
+    assert k_t == pytest.approx(PROP.k_t, rel=0.02)  # class fit C_T 0.171 ± 11 % vs the bench's 5.0 × 4.3 fit
+    assert k_q == pytest.approx(PROP.k_q, rel=0.08)
+    # figure of merit of the rule's coefficients, from the ideal hover power T^1.5/√(2ρA) and P = Q Ω
+    omega = 2500.0
+    t, q = k_t * omega**2, k_q * omega**2
+    fm = t**1.5 / math.sqrt(2 * RHO * PROP.disc_area) / (q * omega)
+    assert fm == pytest.approx(SIZE_RULE_FIGURE_OF_MERIT, rel=1e-12)
+    # geometric similarity: k_T ∝ D⁴ and k_Q ∝ D⁵ at a fixed pitch ratio; more pitch, more thrust
+    k_t2, k_q2 = size_rule_coefficients(2 * PROP.diameter, 2 * PROP.pitch)
+    assert k_t2 / k_t == pytest.approx(16, rel=1e-12) and k_q2 / k_q == pytest.approx(32, rel=1e-12)
+    assert size_rule_coefficients(PROP.diameter, 1.2 * PROP.pitch)[0] > k_t
+
+
+@pytest.mark.parametrize("keys", [{"diameter_in": 3.0}, {"diameter_in": 7.0, "pitch_in": 4.0}, {"pitch_in": 4.8}])
+def test_a_propeller_size_without_coefficients_takes_them_from_the_size_rule(keys):
+    from racemj.physics.params import INCH, size_rule_coefficients
+
+    prop = propulsion_from_dict({"propeller": keys}).propeller
+    d = keys.get("diameter_in", PROP.diameter / INCH) * INCH
+    pitch = keys.get("pitch_in", PROP.pitch / INCH) * INCH
+    assert (prop.k_t, prop.k_q) == size_rule_coefficients(d, pitch)
+    # explicit coefficients still win
+    assert propulsion_from_dict({"propeller": {**keys, "k_t": 2e-6}}).propeller.k_t == 2e-6
+
+
+@pytest.mark.parametrize("x, ratio", [(0.21, 0.93), (0.39, 0.80), (0.50, 0.70), (0.60, 0.59)])
+def test_forward_flight_thrust_follows_the_measured_ratios(x, ratio):
+    # racing-limits.md: C_T/C_T0 against x = J/(P/D) for two 3-blade racing props; the model's axial
+    # blade-element thrust at fixed Ω must be within 10 % (tuned by σ·a, the one uncertain number)
+    omega = 2500.0
+    v = x * PROP.pitch / PROP.diameter * omega / (2 * math.pi) * PROP.diameter
+    assert thrust(omega, v)[0] / thrust(omega, 0.0)[0] == pytest.approx(ratio, rel=0.10)
+
+
+@pytest.mark.parametrize("r_int", [0.0, 0.03, 0.12, 0.3])
+def test_full_throttle_thrust_is_the_bisection_root_of_the_sagging_pack(r_int):
+    from scipy.optimize import bisect
+
+    from racemj.physics.steady import full_throttle
+
+    p = replace(P, battery=replace(BAT, internal_resistance=r_int))
+    s = full_throttle(16.8, p)
+    vb = s.motor_voltage / s.duty
+    # independent: bisection on V_b − V_oc + R_int · 4 · I_supply(V_b) over the upper bracket
+    ref = bisect(lambda v: v - 16.8 + r_int * 4 * steady_rotor(1.0, v, p).supply_current, 4.0, 16.8, xtol=1e-13) \
+        if r_int > 0 else 16.8
+    assert vb == pytest.approx(ref, rel=1e-9)
+    assert s.motor_current <= p.esc.current_limit * (1 + 1e-12)
+    if r_int == 0.12:  # the frame: the old fixed point reported 0.05 N; the true thrust is ~20 N
+        assert 4 * s.thrust == pytest.approx(19.84, rel=1e-3)
+
+
+def test_esc_current_limit_caps_the_steady_state():
+    p = replace(P, esc=replace(ESC, current_limit=20.0))
+    s = steady_rotor(1.0, 16.0, p)
+    assert s.motor_current == pytest.approx(20.0, rel=1e-12) and s.duty < 1.0
+    assert steady_rotor(1.0, 16.0, p, current_limit=False).motor_current > 30.0

@@ -10,7 +10,7 @@ import pytest
 
 from racemj.airframe.spec import seed_airframe_names
 from racemj.cli import main
-from racemj.sim.layout import T_COL
+from racemj.sim.state import T_COL
 from racemj.sim.runner import ExitStatus, fly
 from racemj.tracks import load_track, track_names
 from racemj.vehicle import load_vehicle

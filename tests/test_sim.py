@@ -10,7 +10,7 @@ import pytest
 
 from racemj.conventions import GRAVITY
 from racemj.errors import RacemjError
-from racemj.sim.layout import (MODE_POSITION, MODE_THROTTLE, MODE_VELOCITY, P_IDLE, RUNNING, S_THRUST, T_COL)
+from racemj.sim.state import T_COL, ExitStatus, Mode
 from racemj.sim.simulator import Simulator
 from racemj.vehicle import load_vehicle, vehicle_from_dict
 
@@ -33,25 +33,25 @@ def test_hover_trim_thrust_equals_weight_and_hs_is_unequal():
 def test_open_loop_hover_drifts_less_than_1_cm_in_2_s(sy250):
     sim = sy250
     sim.reset((0, 0, 1))
-    sim.set_command(MODE_THROTTLE, sim.trim.throttle)
-    assert sim.step(2000) == RUNNING
+    sim.set_command(Mode.THROTTLE, sim.trim.throttle)
+    assert sim.step(2000) == ExitStatus.RUNNING
     # the battery sags a little as charge is drawn; the trim throttles stay fixed (open loop)
     assert np.linalg.norm(sim.position_W - [0, 0, 1]) < 0.01
 
 
-def test_free_fall_with_motors_off(sy250):
-    sim = sy250
+def test_free_fall_with_motors_off():
+    from dataclasses import replace
+
+    v = load_vehicle("SY250")
+    disarmed = replace(v, propulsion=replace(v.propulsion, esc=replace(v.propulsion.esc, idle_duty=0.0)))
+    sim = Simulator(disarmed)  # disarmed: no idle spin
     sim.reset((0, 0, 10), hover=False)
-    sim.P[P_IDLE] = 0.0  # disarmed: no idle spin
-    try:
-        sim.set_command(MODE_THROTTLE, (0, 0, 0, 0))
-        sim.step(500)
-        t = 0.5
-        # ½ g t² = 1.226 m; body drag at ≤ 4.9 m/s changes it by < 0.5 %
-        assert 10 - sim.position_W[2] == pytest.approx(0.5 * GRAVITY * t**2, rel=5e-3)
-        assert np.allclose(sim.rotor_speed, 0.0)
-    finally:
-        sim.P[P_IDLE] = sim.vehicle.propulsion.esc.idle_duty
+    sim.set_command(Mode.THROTTLE, (0, 0, 0, 0))
+    sim.step(500)
+    t = 0.5
+    # ½ g t² = 1.226 m; body drag at ≤ 4.9 m/s changes it by < 0.5 %
+    assert 10 - sim.position_W[2] == pytest.approx(0.5 * GRAVITY * t**2, rel=5e-3)
+    assert np.allclose(sim.rotor_speed, 0.0)
 
 
 def test_gyroscopic_coupling_sign_and_size(sy250):
@@ -76,17 +76,21 @@ def test_yaw_reaction_comes_through_the_joints(sy250):
     # spin up only rotor 2 (CCW) from rest: the motor torque's reaction yaws the frame clockwise
     sim = sy250
     sim.reset((0, 0, 5), hover=False)
-    sim.set_command(MODE_THROTTLE, (0, 0.6, 0, 0))
+    sim.set_command(Mode.THROTTLE, (0, 0.6, 0, 0))
     sim.step(50)
     assert sim.data.qvel[5] < 0 and sim.rotor_speed[1] > 100
 
 
-def test_level_flight_at_55_deg_settles_near_37_5_m_s(sy250):
+def test_level_flight_at_55_deg_settles_near_37_5_m_s():
     # the paper's Table 7 operating point: level flight at 55° tilt, ±15 %
-    sim = sy250
+    from dataclasses import replace
+
+    v = load_vehicle("SY250")
+    base = Simulator(v).gains
+    sim = Simulator(v, gains=replace(base, max_tilt=math.radians(55.0)))
     sim.reset((0, 0, 30))
-    sim.set_command(MODE_VELOCITY, (80.0, 0.0, 30.0, 0.0))  # unreachable speed: tilt sits at its 55° limit
-    assert sim.step(15000, trace_every=100) == RUNNING
+    sim.set_command(Mode.VELOCITY, (80.0, 0.0, 30.0, 0.0))  # unreachable speed: tilt sits at its 55° limit
+    assert sim.step(15000, trace_every=100) == ExitStatus.RUNNING
     tr = sim.trace
     assert math.degrees(tr[-1, T_COL["pitch"]]) == pytest.approx(55.0, abs=1.0)
     assert abs(tr[-1, T_COL["z"]] - 30.0) < 1.0
@@ -99,9 +103,9 @@ def test_position_hold_and_determinism(sy250):
     out = []
     for _ in range(2):
         sim.reset((0, 0, 1))
-        sim.set_command(MODE_POSITION, (0.5, -0.3, 1.2, 0.3))
+        sim.set_command(Mode.POSITION, (0.5, -0.3, 1.2, 0.3))
         sim.step(3000)
-        out.append((sim.data.qpos.copy(), sim.S[S_THRUST:S_THRUST + 4].copy()))
+        out.append((sim.data.qpos.copy(), sim.thrust))
     assert np.array_equal(out[0][0], out[1][0]) and np.array_equal(out[0][1], out[1][1])  # bit-identical
     assert np.linalg.norm(out[0][0][:3] - [0.5, -0.3, 1.2]) < 0.02  # measured 1.6 mm after 3 s
 

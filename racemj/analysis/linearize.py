@@ -38,7 +38,6 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from ..physics.propeller import rotor_thrust
 from ..physics.steady import rotor_time_constant
 
 PADE_ORDER = 2
@@ -91,27 +90,15 @@ class HoverLinearization:
 
 
 def _propulsion_callback(sim):
-    """A MuJoCo control callback writing rotor thrust and drag torque for the present state (as the step does)."""
-    prop = sim.vehicle.propulsion.propeller
-    from ..conventions import AIR_DENSITY
+    """A MuJoCo control callback writing rotor thrust, drag torque and body drag for the present state,
+    with the very function the compiled step uses (:func:`racemj.sim.kernel.aero_forces`)."""
+    from ..sim import kernel
+    from ..sim.state import STATE
 
-    k_t, k_q, area = prop.k_t, prop.k_q, prop.disc_area
-    bem = prop.bem_slope(AIR_DENSITY)
-    spin = sim.geometry.spin
-    body0 = sim.model.body("rotor1").id
-    R = np.zeros(9)
+    S = STATE.zeros()
 
     def callback(m, d):
-        mujoco.mju_quat2Mat(R, d.qpos[3:7])
-        z = R.reshape(3, 3)[:, 2]
-        v = d.qvel[0:3]
-        v_ax = float(v @ z)
-        v_in = float(np.linalg.norm(v - v_ax * z))
-        for j in range(4):
-            omega = float(d.qvel[6 + j])
-            thrust, _ = rotor_thrust(omega, v_ax, v_in, k_t, bem, AIR_DENSITY, area)
-            d.xfrc_applied[body0 + j, 0:3] = thrust * z
-            d.xfrc_applied[body0 + j, 3:6] = -spin[j] * k_q * omega * abs(omega) * z
+        kernel.aero_forces(sim.P[0], S[0], d.qpos, d.qvel, d.xfrc_applied)
 
     return callback
 

@@ -86,9 +86,13 @@ def _max_scale(M, ax, ay, az, dx, dy, dz, t_min, t_max):
     Motor i gets ``M[i,0] c + a_i + s d_i`` with ``a_i = M[i,1:] · (ax, ay, az)`` and
     ``d_i = M[i,1:] · (dx, dy, dz)``. A c exists iff, for every pair (i, j),
     ``(t_min − a_i − s d_i)/M[i,0] ≤ (t_max − a_j − s d_j)/M[j,0]``: linear in s, so s is the
-    minimum of the pairwise bounds.
+    minimum of the pairwise bounds. A pair that the previous priority level left exactly on a bound
+    has ``rhs = 0`` up to rounding: within ``1e-12`` of the thrust range it counts as 0; and two motors
+    with the same mix of an axis (``coef`` zero up to rounding) bound nothing. So one ulp of ``t_max``
+    cannot switch an axis's authority from full to none.
     """
     s = 1.0
+    tol = 1e-12 * (t_max - t_min)
     for i in range(4):
         a_i = M[i, 1] * ax + M[i, 2] * ay + M[i, 3] * az
         d_i = M[i, 1] * dx + M[i, 2] * dy + M[i, 3] * dz
@@ -97,9 +101,9 @@ def _max_scale(M, ax, ay, az, dx, dy, dz, t_min, t_max):
             d_j = M[j, 1] * dx + M[j, 2] * dy + M[j, 3] * dz
             coef = d_j / M[j, 0] - d_i / M[i, 0]
             rhs = (t_max - a_j) / M[j, 0] - (t_min - a_i) / M[i, 0]
-            if coef > 0.0:
-                s = min(s, rhs / coef)
-            elif rhs < 0.0:
+            if coef > 1e-12 * (abs(d_j / M[j, 0]) + abs(d_i / M[i, 0])):  # motors of equal mix: no bound
+                s = min(s, max(rhs, 0.0) / coef)
+            elif rhs < -tol / min(M[i, 0], M[j, 0]):
                 s = 0.0
     return max(s, 0.0)
 

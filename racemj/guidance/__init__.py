@@ -22,7 +22,6 @@ from .params import (
     P_ACCEL,
     P_BRAKE_DECEL,
     P_LATERAL_ACCEL_LIMIT,
-    P_MAX_TILT,
     P_MIN_TURN_SPEED,
     P_SIZE,
     P_SWITCH_RADIUS,

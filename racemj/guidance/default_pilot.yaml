@@ -4,7 +4,7 @@
 # Throttle management: speed rises at accel_m_s2 towards top_speed_m_s and is braked at
 # brake_decel_m_s2 so that each waypoint is reached at its turn-entry speed
 #   v_turn = sqrt(lateral_accel_limit * turn_excursion / (1 - cos(turn angle))),
-# clipped to [min_turn_speed_m_s, top_speed_m_s].
+# clipped to [min_turn_speed_m_s, top_speed_m_s]. The tilt limit is the controller's (gains max_tilt_deg).
 
 switch_radius_m: 0.25            # eq 8 (the paper: 0.25 m)
 top_speed_m_s: 30.0              # on straights; 5-inch racers reach 20-40 m/s, our straights are <= 50 m
@@ -14,5 +14,4 @@ lateral_accel_limit_m_s2: 6.0    # accepted in turns (about 31 deg of bank)
 turn_excursion_m: 1.0            # accepted swing-wide past a waypoint
 min_turn_speed_m_s: 2.0
 yaw_rate_limit_deg_s: 360.0      # nose (yaw reference) slew limit
-max_tilt_deg: 55.0               # the paper's Table 7 tilt at top speed
 velocity_gain_per_s: 6.0         # acceleration command per m/s of velocity error

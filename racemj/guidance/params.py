@@ -23,8 +23,8 @@ DEFAULT_PILOT_FILE = Path(__file__).resolve().parent / "default_pilot.yaml"
 
 # Slots of PilotParams.as_array(), in field order.
 (P_SWITCH_RADIUS, P_TOP_SPEED, P_ACCEL, P_BRAKE_DECEL, P_LATERAL_ACCEL_LIMIT, P_TURN_EXCURSION,
- P_MIN_TURN_SPEED, P_YAW_RATE_LIMIT, P_MAX_TILT, P_VELOCITY_GAIN) = range(10)
-P_SIZE = 10
+ P_MIN_TURN_SPEED, P_YAW_RATE_LIMIT, P_VELOCITY_GAIN) = range(9)
+P_SIZE = 9
 
 
 @dataclass(frozen=True)
@@ -42,7 +42,6 @@ class PilotParams:
             waypoint, m; with ``lateral_accel_limit`` it sets the turn-entry speed.
         min_turn_speed: slowest turn-entry speed, m/s.
         yaw_rate_limit: slew limit of the yaw (nose) reference, rad/s.
-        max_tilt: largest tilt the pilot's rates allow, rad (the controller enforces it).
         velocity_gain: how hard the pilot corrects a velocity error, 1/s: the commanded
             acceleration is ``velocity_gain · (v_cmd − v)`` (before the tilt limit).
     """
@@ -55,7 +54,6 @@ class PilotParams:
     turn_excursion: float
     min_turn_speed: float
     yaw_rate_limit: float
-    max_tilt: float
     velocity_gain: float
 
     def __post_init__(self) -> None:
@@ -76,19 +74,15 @@ _YAML_KEYS = {
     "turn_excursion_m": ("turn_excursion", 1.0),
     "min_turn_speed_m_s": ("min_turn_speed", 1.0),
     "yaw_rate_limit_deg_s": ("yaw_rate_limit", DEG),
-    "max_tilt_deg": ("max_tilt", DEG),
     "velocity_gain_per_s": ("velocity_gain", 1.0),
 }
 _KEY_OF_FIELD = {f: k for k, (f, _) in _YAML_KEYS.items()}
 
 
 def validate_pilot(values: dict[str, float], source: Any) -> None:
-    """Check SI field values (``{field: value}``): signs, ranges, accelerations within the tilt limit.
-
-    A level-flying quadrotor tilted by θ can accelerate horizontally at most ``g·tan θ``
-    (before drag), so no acceleration limit may exceed that. Errors name the YAML key and
-    give the value in the key's units.
-    """
+    """Check SI field values (``{field: value}``): signs and ranges. Errors name the YAML key and give
+    the value in the key's units. (The accelerations are checked against the controller's tilt limit,
+    the one tilt limit of a run, by :func:`check_pilot_against_tilt`.)"""
     def err(field: str, allowed: str):
         key = _KEY_OF_FIELD[field]
         return config_error(source, key, values[field] / _YAML_KEYS[key][1], allowed)
@@ -96,14 +90,20 @@ def validate_pilot(values: dict[str, float], source: Any) -> None:
     for field, v in values.items():
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
             raise err(field, "a finite number > 0")
-    if values["max_tilt"] >= 89.0 * DEG:
-        raise err("max_tilt", "a tilt below 89 deg")
     if values["min_turn_speed"] > values["top_speed"]:
         raise err("min_turn_speed", f"at most top_speed_m_s = {values['top_speed']}")
-    a_max = GRAVITY * math.tan(values["max_tilt"])
+
+
+def check_pilot_against_tilt(params: PilotParams, max_tilt: float, source: Any = None) -> None:
+    """A level-flying quadrotor tilted by θ can accelerate horizontally at most ``g·tan θ`` (before drag),
+    so no acceleration limit of the pilot may exceed that at the controller's tilt limit ``max_tilt`` (rad)."""
+    a_max = GRAVITY * math.tan(max_tilt)
     for name in ("accel", "brake_decel", "lateral_accel_limit"):
-        if values[name] > a_max:
-            raise err(name, f"at most g*tan(max_tilt) = {a_max:.2f} m/s2 (the tilt limit allows no more)")
+        value = getattr(params, name)
+        if value > a_max:
+            raise config_error(source, _KEY_OF_FIELD[name], value,
+                               f"at most g*tan(max_tilt) = {a_max:.2f} m/s2 at the gains' tilt limit "
+                               f"{max_tilt / DEG:.0f} deg (the tilt limit allows no more)")
 
 
 def pilot_from_dict(data: dict, source: str | Path | None = None,

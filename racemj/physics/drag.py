@@ -4,22 +4,18 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 from numba import njit
 
 
 @njit(cache=True)
-def body_drag_B(v_B: np.ndarray, cda_B: np.ndarray, rho: float, out: np.ndarray) -> np.ndarray:
-    """Body drag in B, ``F_i = −½ ρ CdA_i |v| v_i``, N; written into ``out`` and returned.
+def body_drag_B(vx: float, vy: float, vz: float, cda_x: float, cda_y: float, cda_z: float,
+                rho: float) -> tuple[float, float, float]:
+    """Body drag in B, ``F_i = −½ ρ CdA_i |v| v_i``, N, as ``(F_x, F_y, F_z)``.
 
     Args:
-        v_B: velocity of the body relative to the air, in B, m/s, shape (3,).
-        cda_B: drag areas Cd·A along x_B, y_B, z_B, m², shape (3,).
+        vx, vy, vz: velocity of the body relative to the air, in B, m/s.
+        cda_x, cda_y, cda_z: drag areas Cd·A along x_B, y_B, z_B, m².
         rho: air density, kg/m³.
-        out: result buffer, shape (3,).
     """
-    speed = math.sqrt(v_B[0] * v_B[0] + v_B[1] * v_B[1] + v_B[2] * v_B[2])
-    q = -0.5 * rho * speed
-    for k in range(3):
-        out[k] = q * cda_B[k] * v_B[k]
-    return out
+    q = -0.5 * rho * math.sqrt(vx * vx + vy * vy + vz * vz)
+    return q * cda_x * vx, q * cda_y * vy, q * cda_z * vz

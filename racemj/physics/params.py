@@ -18,10 +18,12 @@ YAML section ``propulsion:`` (every key optional; units in the key names, conver
 
     propulsion:
       motor: {kv_rpm_per_v: 2550, resistance_ohm: 0.112, inductance_uh: 15, no_load_current_a: 1.9}
-      propeller: {diameter_in: 5.0, k_t: 1.40e-6, k_q: 1.54e-8, solidity: 0.12, lift_slope_per_rad: 4.0}
-      esc: {idle_duty: 0.057}
+      propeller: {diameter_in: 5.0, pitch_in: 4.3, k_t: 1.40e-6, k_q: 1.54e-8, solidity: 0.12,
+                  lift_slope_per_rad: 4.0}   # a size without k_t/k_q takes them from the size rule
+      esc: {idle_duty: 0.057, current_limit_a: 45}
       battery: {cells: 4, capacity_mah: 1800, internal_resistance_ohm: 0.030,
-                ocv_curve: [[0.0, 3.27], ..., [1.0, 4.20]]}   # per cell: [state of charge, volts]
+                ocv_curve: [[0.0, 3.27], ..., [1.0, 4.20]],   # per cell: [state of charge, volts]
+                cutoff_v_per_cell: 3.0, cutoff_hold_s: 0.5}
       drag: {cda_m2: [0.0098, 0.0110, 0.0160]}
 """
 
@@ -141,6 +143,7 @@ class PropellerParams:
         k_q: static drag-torque coefficient, N·m/(rad/s)².
         solidity: blade area / disc area ``σ = N c / (π R)`` (thrust-weighted chord), –.
         lift_slope: effective blade-section lift-curve slope ``a``, 1/rad.
+        pitch: geometric pitch, m (used by the size rule :func:`propeller_from_size`).
     """
 
     diameter: float
@@ -148,6 +151,7 @@ class PropellerParams:
     k_q: float
     solidity: float
     lift_slope: float
+    pitch: float = 4.3 * INCH
 
     def __post_init__(self) -> None:
         _positive(self.diameter, "propeller.diameter_in", scale=1.0 / INCH)
@@ -156,6 +160,7 @@ class PropellerParams:
         _in_range(self.solidity, "propeller.solidity", 0.0, 1.0, "a number in (0, 1]", lo_open=True)
         _in_range(self.lift_slope, "propeller.lift_slope_per_rad", 0.0, 2.0 * math.pi,
                   "a number in (0, 2π] (thin-aerofoil limit), 1/rad", lo_open=True)
+        _positive(self.pitch, "propeller.pitch_in", scale=1.0 / INCH)
 
     @property
     def radius(self) -> float:
@@ -187,14 +192,67 @@ DEFAULT_PROPELLER = PropellerParams(
     diameter=5.0 * INCH,
     k_t=1.40e-6,   # least squares over both rows (1.33e-6 at 50 %, 1.49e-6 at 100 %); C_T = 4π² k_T/(ρD⁴) = 0.16 at 5.1 in
     k_q=1.54e-8,   # K_t (I − I0) / Ω² at 100 % = 0.121 N·m / (2804 rad/s)²; LS refit 1.539e-8; k_Q/k_T = 0.011 m
-    # σ = 3 blades × 8 mm mean chord / (π × 63.5 mm) = 0.12. a = 4.0 /rad ≈ 0.64·2π: a thin cambered
-    # section at Re ≈ 3–6e4 with tip losses folded in. Together they put the model's zero-thrust
-    # axial advance ratio at J0 ≈ 0.92, just above the T5143S geometric pitch ratio 4.3/5.1 = 0.84, as
-    # measured props of that pitch do (cambered sections still lift at the geometric-pitch speed).
-    # This σ·a is the one uncertain number here; it alone sets how fast thrust falls with climb speed.
+    # σ = 3 blades × 8 mm mean chord / (π × 63.5 mm) = 0.12. a = 3.8 /rad ≈ 0.6·2π: a thin cambered
+    # section at Re ≈ 3–6e4 with tip losses folded in. σ·a is the one uncertain number here; it alone sets
+    # how fast thrust falls with axial inflow, so it is fitted to the measured forward-flight ratios of
+    # racing-limits.md (C_T/C_T0 = 0.93, 0.80, 0.70, 0.59 at x = J/(P/D) = 0.21, 0.39, 0.50, 0.60): the
+    # model is 6–9 % below them there (4.0 /rad gave up to 11 %), 6 % above at x = 0.8, and reaches zero
+    # thrust at J0 ≈ 0.95, a little above the geometric pitch ratio 0.86 as cambered props do.
     solidity=0.12,
-    lift_slope=4.0,
+    lift_slope=3.8,
+    pitch=4.3 * INCH,  # the bench's T5143S: 5.1 × 4.3 in
 )
+
+
+# --------------------------------------------------------------------------------------------
+# Size rule for propellers given only by diameter and pitch (racing-limits.md, "5-inch propeller
+# coefficients"): the class fit of 5-inch three-blade racing props measured on Tyto, MiniQuadTestBench
+# and NeuroBEM stands, C_T ≈ 0.171 ± 11 % and figure of merit ≈ 0.58, both in the n–D normalisation
+# T = C_T ρ n² D⁴, P = C_P ρ n³ D⁵ (n in rev/s). Pitch enters through blade-element theory for an
+# ideally twisted blade (PropellerParams' σ and a): C_T' = (σa/4)(θ_tip − √(C_T'/2)) with
+# θ_tip = atan(P/(πD)), C_T' = T/(ρA(ΩR)²) = 4 C_T/π³, scaled so that the class's reference pitch ratio
+# 4.3/5.1 (the bench T5143S) gives the class C_T. The figure of merit then gives the power:
+# FM = C_T^1.5 / (√(π/2) C_P). For the default 5.0 × 4.3 in this gives k_T = 1.41e-6 and
+# k_Q = 1.64e-8, 1 % and 7 % above the bench fit (1.40e-6, 1.54e-8; tests/test_physics.py).
+SIZE_RULE_CT = 0.171
+SIZE_RULE_FIGURE_OF_MERIT = 0.58
+SIZE_RULE_PITCH_RATIO = 4.3 / 5.1
+
+
+def _bem_ct_prime(pitch_ratio: float, solidity: float, lift_slope: float) -> float:
+    """Hover ``C_T' = T/(ρA(ΩR)²)`` of an ideally twisted blade with tip pitch angle atan(P/(πD)), –."""
+    k = solidity * lift_slope / 4.0
+    theta = math.atan(pitch_ratio / math.pi)
+    # x = k (θ − √(x/2)) is a quadratic in s = √x: s² + (k/√2) s − kθ = 0
+    b = k / math.sqrt(2.0)
+    s = (-b + math.sqrt(b * b + 4.0 * k * theta)) / 2.0
+    return s * s
+
+
+def size_rule_coefficients(diameter: float, pitch: float, solidity: float = DEFAULT_PROPELLER.solidity,
+                           lift_slope: float = DEFAULT_PROPELLER.lift_slope,
+                           rho: float = AIR_DENSITY) -> tuple[float, float]:
+    """Static ``(k_T [N/(rad/s)²], k_Q [N·m/(rad/s)²])`` of a racing propeller from its size (see above).
+
+    Args:
+        diameter: m.  pitch: m.  solidity, lift_slope: blade-element parameters (–, 1/rad).
+    """
+    ratio = _bem_ct_prime(pitch / diameter, solidity, lift_slope) / _bem_ct_prime(SIZE_RULE_PITCH_RATIO, solidity,
+                                                                                   lift_slope)
+    c_t = SIZE_RULE_CT * ratio
+    c_p = c_t**1.5 / (math.sqrt(math.pi / 2.0) * SIZE_RULE_FIGURE_OF_MERIT)
+    k_t = c_t * rho * diameter**4 / (2.0 * math.pi) ** 2
+    k_q = c_p * rho * diameter**5 / (2.0 * math.pi) ** 3
+    return k_t, k_q
+
+
+def propeller_from_size(diameter: float, pitch: float, solidity: float = DEFAULT_PROPELLER.solidity,
+                        lift_slope: float = DEFAULT_PROPELLER.lift_slope) -> PropellerParams:
+    """A :class:`PropellerParams` whose ``k_T`` and ``k_Q`` follow :func:`size_rule_coefficients`."""
+    _positive(diameter, "propeller.diameter_in", scale=1.0 / INCH)
+    _positive(pitch, "propeller.pitch_in", scale=1.0 / INCH)
+    k_t, k_q = size_rule_coefficients(diameter, pitch, solidity, lift_slope)
+    return PropellerParams(diameter, k_t, k_q, solidity, lift_slope, pitch)
 
 
 # --------------------------------------------------------------------------------------------
@@ -206,19 +264,26 @@ class EscParams:
         idle_duty: duty at zero throttle command, –, in [0, 0.3]. It is Betaflight's motor idle
             (``dshot_idle_value``, default 5.5 %) and the throttle offset of the bench's ESC; 0 gives
             the plain ``V = u·V_batt`` of SPEC §3.
+        current_limit: largest step-mean motor current the ESC lets through, A. A current-limiting
+            ESC lowers its duty so the motor current stays at the limit (:mod:`.powertrain`).
     """
 
     idle_duty: float
+    current_limit: float = 45.0
 
     def __post_init__(self) -> None:
         _in_range(self.idle_duty, "esc.idle_duty", 0.0, 0.3, "a number in [0, 0.3]")
+        _positive(self.current_limit, "esc.current_limit_a", "a number > 0, A")
 
 
 # Least squares (relative errors of thrust, rpm and supply current, both rows, K_e held at the KV
 # value) gives d_idle = 0.0566, R = 0.1120 Ω, k_T = 1.402e-6, k_Q = 1.539e-8. A pure V = u·V_batt
 # ESC (d_idle = 0) cannot fit both rows: its best fit misses the 50 % row by −6.4 % rpm and −9.9 %
 # current, and with the 100 %-row R and k_Q it predicts 6.7 A instead of 8.04 A at 50 %.
-DEFAULT_ESC = EscParams(idle_duty=0.057)
+# Current limit 45 A per motor: racing 2207 motors are sold with peak ratings of about 40–55 A for a
+# few seconds and racing ESCs are rated 35–60 A per motor (racer-5in.md, "Real 5-inch racing"); the
+# bench's full static throttle draws 34.2 A, under the limit, so the bench rows are unaffected.
+DEFAULT_ESC = EscParams(idle_duty=0.057, current_limit=45.0)
 
 
 # --------------------------------------------------------------------------------------------
@@ -245,12 +310,17 @@ class BatteryParams:
         internal_resistance: pack series resistance incl. leads and connector, Ω.
         ocv_curve: per-cell open-circuit voltage as pairs (SoC, V), SoC strictly ascending from 0 to 1,
             voltage non-decreasing.
+        cutoff_cell_voltage: loaded cell voltage below which the pack counts as flat, V per cell.
+        cutoff_hold: how long the loaded voltage must stay below the cut-off to end a run, s
+            (sag spikes in a punch-out are shorter).
     """
 
     cells: int
     capacity: float
     internal_resistance: float
     ocv_curve: tuple[tuple[float, float], ...] = field(default=LIPO_OCV_CURVE)
+    cutoff_cell_voltage: float = 3.0
+    cutoff_hold: float = 0.5
 
     def __post_init__(self) -> None:
         if isinstance(self.cells, bool) or not isinstance(self.cells, (int, np.integer)) or self.cells < 1:
@@ -272,6 +342,8 @@ class BatteryParams:
         if not ok:
             raise config_error(None, key, curve, allowed)
         object.__setattr__(self, "ocv_curve", pairs)
+        _in_range(self.cutoff_cell_voltage, "battery.cutoff_v_per_cell", 0.0, 5.0, "a number in [0, 5], V per cell")
+        _in_range(self.cutoff_hold, "battery.cutoff_hold_s", 0.0, 60.0, "a number in [0, 60], s")
 
     @property
     def soc_table(self) -> np.ndarray:
@@ -301,6 +373,8 @@ DEFAULT_BATTERY = BatteryParams(
     internal_resistance=0.030,  # ~7.5 mΩ/cell as chargers report for fresh 100C packs, plus XT60 and leads;
                                 # the bench supply itself showed ~46 mΩ (15.74 → 14.53 V over 8 → 34 A)
     ocv_curve=LIPO_OCV_CURVE,
+    cutoff_cell_voltage=3.0,    # the usual racing cut-off under load (chargers and OSDs warn at 3.3–3.5 V rested)
+    cutoff_hold=0.5,
 )
 
 
@@ -371,9 +445,10 @@ BENCH_ROWS: tuple[tuple[float, float, float, float, float], ...] = (
 _SECTIONS = ("motor", "propeller", "esc", "battery", "drag")
 _KEYS = {
     "motor": ("kv_rpm_per_v", "resistance_ohm", "inductance_uh", "no_load_current_a"),
-    "propeller": ("diameter_in", "k_t", "k_q", "solidity", "lift_slope_per_rad"),
-    "esc": ("idle_duty",),
-    "battery": ("cells", "capacity_mah", "internal_resistance_ohm", "ocv_curve"),
+    "propeller": ("diameter_in", "pitch_in", "k_t", "k_q", "solidity", "lift_slope_per_rad"),
+    "esc": ("idle_duty", "current_limit_a"),
+    "battery": ("cells", "capacity_mah", "internal_resistance_ohm", "ocv_curve", "cutoff_v_per_cell",
+                "cutoff_hold_s"),
     "drag": ("cda_m2",),
 }
 
@@ -423,15 +498,25 @@ def propulsion_from_dict(data: Mapping | None, source: Any = None,
         )
         p = _section(data, "propeller", source)
         b = base.propeller
+        diameter = num(p, "propeller", "diameter_in", b.diameter, INCH, positive=True)
+        pitch = num(p, "propeller", "pitch_in", b.pitch, INCH, positive=True)
+        solidity = num(p, "propeller", "solidity", b.solidity, positive=True, hi=1.0)
+        lift_slope = num(p, "propeller", "lift_slope_per_rad", b.lift_slope, positive=True, hi=2.0 * math.pi)
+        k_t, k_q = b.k_t, b.k_q
+        if "diameter_in" in p or "pitch_in" in p:
+            # a new size without its own coefficients: they follow the size (never the old size's)
+            k_t, k_q = size_rule_coefficients(diameter, pitch, solidity, lift_slope)
         prop = PropellerParams(
-            num(p, "propeller", "diameter_in", b.diameter, INCH, positive=True),
-            num(p, "propeller", "k_t", b.k_t, positive=True),
-            num(p, "propeller", "k_q", b.k_q, positive=True),
-            num(p, "propeller", "solidity", b.solidity, positive=True, hi=1.0),
-            num(p, "propeller", "lift_slope_per_rad", b.lift_slope, positive=True, hi=2.0 * math.pi),
+            diameter,
+            num(p, "propeller", "k_t", k_t, positive=True),
+            num(p, "propeller", "k_q", k_q, positive=True),
+            solidity,
+            lift_slope,
+            pitch,
         )
         e = _section(data, "esc", source)
-        esc = EscParams(num(e, "esc", "idle_duty", base.esc.idle_duty, lo=0.0, hi=0.3))
+        esc = EscParams(num(e, "esc", "idle_duty", base.esc.idle_duty, lo=0.0, hi=0.3),
+                        num(e, "esc", "current_limit_a", base.esc.current_limit, positive=True))
         bt = _section(data, "battery", source)
         b = base.battery
         cells = bt.get("cells", b.cells)
@@ -446,6 +531,8 @@ def propulsion_from_dict(data: Mapping | None, source: Any = None,
             num(bt, "battery", "internal_resistance_ohm", b.internal_resistance, nonneg=True, hi=10.0),
             tuple(tuple(pair) if isinstance(pair, (list, tuple)) else pair for pair in curve)
             if isinstance(curve, (list, tuple)) else curve,
+            num(bt, "battery", "cutoff_v_per_cell", b.cutoff_cell_voltage, nonneg=True, hi=5.0),
+            num(bt, "battery", "cutoff_hold_s", b.cutoff_hold, nonneg=True, hi=60.0),
         )
         d = _section(data, "drag", source)
         cda = vector(d["cda_m2"], 3, source, _P + "drag.cda_m2") if "cda_m2" in d else base.drag.cda_B
@@ -469,17 +556,20 @@ def propulsion_to_dict(p: PropulsionParams) -> dict:
         },
         "propeller": {
             "diameter_in": p.propeller.diameter / INCH,
+            "pitch_in": p.propeller.pitch / INCH,
             "k_t": p.propeller.k_t,
             "k_q": p.propeller.k_q,
             "solidity": p.propeller.solidity,
             "lift_slope_per_rad": p.propeller.lift_slope,
         },
-        "esc": {"idle_duty": p.esc.idle_duty},
+        "esc": {"idle_duty": p.esc.idle_duty, "current_limit_a": p.esc.current_limit},
         "battery": {
             "cells": p.battery.cells,
             "capacity_mah": p.battery.capacity / MAH,
             "internal_resistance_ohm": p.battery.internal_resistance,
             "ocv_curve": [[s, v] for s, v in p.battery.ocv_curve],
+            "cutoff_v_per_cell": p.battery.cutoff_cell_voltage,
+            "cutoff_hold_s": p.battery.cutoff_hold,
         },
         "drag": {"cda_m2": list(p.drag.cda_B)},
     }

@@ -1,17 +1,26 @@
-"""One compiled step of the electrical power train: battery → four ESCs → four motors.
+"""One compiled step of the electrical power train: battery → four current-limiting ESCs → four motors.
 
 The battery voltage depends on the current the motors draw and the motor currents on the battery
 voltage. Over one step with the rotor speeds held, the step-mean motor current is affine in the
-terminal voltage (:func:`~racemj.physics.motor.motor_current_step`), so the loop closes exactly:
+motor voltage (:func:`~racemj.physics.motor.motor_current_step`), so the loop closes exactly:
 
     Ī_j = (1 − g)(d_j V_b − K_e Ω_j)/R + g i_j,      I = Σ d_j Ī_j,      V_b = V_oc − R_int I
     ⇒  V_b = (V_oc − R_int β) / (1 + R_int α),   α = (1 − g)/R Σ d_j²,   β = Σ d_j (g i_j − (1 − g) K_e Ω_j / R)
 
-with ``g = (1 − e^{−h})/h``, ``h = dt R/L``. The battery voltage is held at this step-mean value
-while each motor current is advanced exactly. Stable for any dt; no algebraic loop is left.
+with ``g = (1 − e^{−h})/h``, ``h = dt R/L``. This is the implicit (step-mean) solution of the coupled
+loop: stable for any internal resistance and step, with no algebraic loop left and no ringing.
+
+Current limit: an ESC whose motor would draw more than ``i_limit`` (step mean) lowers its duty so the
+motor draws exactly ``i_limit``; its motor voltage is then fixed, ``v_j = R (i_limit − g i_j)/(1 − g) + K_e Ω_j``,
+and its battery current ``v_j i_limit / V_b``. With a set of limited ESCs the balance becomes the
+quadratic ``(1 + R_int α') V_b² − (V_oc − R_int β') V_b + R_int Σ_lim v_j i_limit = 0`` (α', β' over the
+others), whose larger root is the physical one. Limiting raises V_b, which may push another motor over
+its limit, so the active set grows until no motor exceeds it (at most four passes).
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 from numba import njit
@@ -22,10 +31,27 @@ from .motor import motor_current_step, motor_mean_weight
 
 
 @njit(cache=True)
+def _pack_voltage(v_oc: float, r_int: float, alpha: float, beta: float, p_fixed: float) -> float:
+    """Root of ``(1 + R α) V² − (V_oc − R β) V + R p_fixed = 0`` (the larger one), V.
+
+    With ``p_fixed = 0`` it is the linear ``(V_oc − R β)/(1 + R α)``. When the pack cannot deliver the
+    fixed power at all (no real root) the voltage at maximum power transfer is returned.
+    """
+    a = 1.0 + r_int * alpha
+    b = v_oc - r_int * beta
+    if p_fixed == 0.0 or r_int == 0.0:
+        return b / a
+    disc = b * b - 4.0 * a * r_int * p_fixed
+    if disc < 0.0:
+        return b / (2.0 * a)
+    return (b + math.sqrt(disc)) / (2.0 * a)
+
+
+@njit(cache=True)
 def powertrain_step(throttle: np.ndarray, omega: np.ndarray, current: np.ndarray, soc: float,
                     soc_table: np.ndarray, volt_table: np.ndarray, cells: int, r_int: float,
-                    idle_duty: float, k_e: float, r: float, l: float, dt: float,
-                    i_mean_out: np.ndarray, v_motor_out: np.ndarray) -> tuple[float, float]:
+                    idle_duty: float, i_limit: float, k_e: float, r: float, l: float, dt: float,
+                    i_mean_out: np.ndarray, v_motor_out: np.ndarray, limited_out: np.ndarray) -> tuple[float, float]:
     """Advance the motor currents over one step and return the battery's voltage and current.
 
     Args:
@@ -38,29 +64,56 @@ def powertrain_step(throttle: np.ndarray, omega: np.ndarray, current: np.ndarray
         cells: cells in series.
         r_int: pack internal resistance, Ω.
         idle_duty: ESC duty at zero command, –.
+        i_limit: ESC current limit per motor (step mean), A (``inf`` for none).
         k_e, r, l: motor back-EMF constant (V·s/rad), resistance (Ω), inductance (H).
         dt: step, s.
         i_mean_out: step-mean motor currents (for the shaft torque), A, shape (n,), written.
         v_motor_out: motor terminal voltages ``d_j V_b``, V, shape (n,), written.
+        limited_out: 1.0 where the ESC limited its motor's current this step, else 0.0, shape (n,), written.
 
     Returns:
         (v_batt, i_batt): battery terminal voltage (V) and current drawn from it (A), step means.
         Advance the state of charge with ``soc_after(soc, i_batt, dt, capacity)``.
     """
+    n = throttle.shape[0]
     g = motor_mean_weight(dt, r, l)
-    alpha = 0.0
-    beta = 0.0
-    for j in range(throttle.shape[0]):
-        d = esc_duty(throttle[j], idle_duty)
-        alpha += d * d
-        beta += d * (g * current[j] - (1.0 - g) * k_e * omega[j] / r)
-    alpha *= (1.0 - g) / r
     v_oc = battery_ocv(soc, soc_table, volt_table, cells)
-    v_batt = (v_oc - r_int * beta) / (1.0 + r_int * alpha)
+    for j in range(n):
+        limited_out[j] = 0.0
+    v_batt = v_oc
+    for _ in range(n + 1):
+        alpha = 0.0
+        beta = 0.0
+        p_fixed = 0.0
+        for j in range(n):
+            if limited_out[j] > 0.0:
+                v_lim = r * (i_limit - g * current[j]) / (1.0 - g) + k_e * omega[j]
+                p_fixed += v_lim * i_limit
+            else:
+                d = esc_duty(throttle[j], idle_duty)
+                alpha += d * d
+                beta += d * (g * current[j] - (1.0 - g) * k_e * omega[j] / r)
+        alpha *= (1.0 - g) / r
+        v_batt = _pack_voltage(v_oc, r_int, alpha, beta, p_fixed)
+        grew = False
+        for j in range(n):
+            if limited_out[j] == 0.0:
+                d = esc_duty(throttle[j], idle_duty)
+                i_mean = (1.0 - g) * (d * v_batt - k_e * omega[j]) / r + g * current[j]
+                if i_mean > i_limit and 1.0 - g > 1e-9:
+                    limited_out[j] = 1.0
+                    grew = True
+        if not grew:
+            break
     i_batt = 0.0
-    for j in range(throttle.shape[0]):
-        d = esc_duty(throttle[j], idle_duty)
-        v = d * v_batt
+    for j in range(n):
+        if limited_out[j] > 0.0:
+            v = r * (i_limit - g * current[j]) / (1.0 - g) + k_e * omega[j]
+            v = min(v, esc_duty(throttle[j], idle_duty) * v_batt)  # never more than the command's duty
+            d = v / v_batt
+        else:
+            d = esc_duty(throttle[j], idle_duty)
+            v = d * v_batt
         i_end, i_mean = motor_current_step(current[j], v, omega[j], dt, k_e, r, l)
         current[j] = i_end
         i_mean_out[j] = i_mean

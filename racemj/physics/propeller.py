@@ -190,17 +190,17 @@ def rotor_drag_torque(omega: float, k_q: float) -> float:
 
 
 @njit(cache=True)
-def disc_velocity(v: np.ndarray, axis: np.ndarray) -> tuple[float, float]:
+def disc_velocity(vx: float, vy: float, vz: float, ax: float, ay: float, az: float) -> tuple[float, float]:
     """Split the rotor's velocity relative to the air into ``(V_axial, V_inplane)``, m/s.
 
     Args:
-        v: velocity of the rotor hub relative to the air, shape (3,), any frame.
-        axis: unit thrust axis in the same frame, shape (3,).
+        vx, vy, vz: velocity of the rotor hub relative to the air, any frame, m/s.
+        ax, ay, az: unit thrust axis in the same frame.
     """
-    va = v[0] * axis[0] + v[1] * axis[1] + v[2] * axis[2]
-    px = v[0] - va * axis[0]
-    py = v[1] - va * axis[1]
-    pz = v[2] - va * axis[2]
+    va = vx * ax + vy * ay + vz * az
+    px = vx - va * ax
+    py = vy - va * ay
+    pz = vz - va * az
     return va, math.sqrt(px * px + py * py + pz * pz)
 
 

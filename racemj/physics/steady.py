@@ -1,7 +1,9 @@
-"""Steady states of the propulsion chain (static, zero airspeed): bench, hover throttle, time constant.
+"""Steady states of the propulsion chain (static, zero airspeed): bench, hover, full throttle, time constant.
 
-Pure numpy/scipy for setup and reports, except :func:`throttle_for_thrust`, which is compiled so
-the controller can invert the motor model at the present battery voltage on every tick.
+This module is the one steady motor model: the compiled scalar laws (:func:`steady_speed`,
+:func:`steady_voltage`, :func:`speed_at_current`, :func:`throttle_for_thrust`) serve the controller's
+thrust → throttle inversion and thrust limits on every tick; the numpy/scipy wrappers serve the hover
+trim, ``thrust-curve``, the control design and the bench fit.
 
 Steady motor with aerodynamic load (eq 4 with di/dt = 0, dΩ/dt = 0)::
 
@@ -9,18 +11,96 @@ Steady motor with aerodynamic load (eq 4 with di/dt = 0, dΩ/dt = 0)::
     ⇒  k_Q Ω² + (K_t K_e / R) Ω − K_t (V/R − i_0) = 0,   Ω = 2c / (b + √(b² + 4 k_Q c))
 
 with ``b = K_t K_e / R``, ``c = K_t (V/R − i_0)`` (Ω = 0 when c ≤ 0: the voltage cannot overcome
-friction). Static thrust ``k_T Ω²``.
+friction). Static thrust ``k_T Ω²``. An ESC current limit caps the current at ``i_lim``, hence the speed
+at ``Ω_lim = √(K_t (i_lim − i_0)/k_Q)``.
+
+Pack: ``V_b = V_oc − R_int Σ d_j i_j`` with ``d_j = v_j / V_b`` closes as ``V_b² − V_oc V_b + R_int P = 0``
+(``P = Σ v_j i_j``, the motors' electrical power): ``V_b = (V_oc + √(V_oc² − 4 R_int P))/2``.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
 
 from ..conventions import GRAVITY, RPM
-from .params import BENCH_ROWS, DEFAULT_PROPULSION, MotorParams, PropellerParams, PropulsionParams
+from .params import BENCH_ROWS, DEFAULT_PROPULSION, PropulsionParams
+
+
+@njit(cache=True)
+def steady_speed(v_motor: float, k_e: float, r: float, i_nl: float, k_q: float) -> float:
+    """Static steady rotor speed at motor voltage ``v_motor`` (V) under the load ``k_Q Ω²``, rad/s.
+
+    Args: k_e: V·s/rad (= K_t). r: Ω. i_nl: no-load current, A. k_q: N·m/(rad/s)².
+    """
+    b = k_e * k_e / r
+    c = k_e * (v_motor / r - i_nl)
+    if c <= 0.0:
+        return 0.0
+    return 2.0 * c / (b + math.sqrt(b * b + 4.0 * k_q * c))
+
+
+@njit(cache=True)
+def steady_current(omega: float, k_e: float, i_nl: float, k_q: float) -> float:
+    """Motor current that holds speed ``omega`` (rad/s) against ``k_Q Ω²``: ``k_Q Ω²/K_t + i_0``, A."""
+    return k_q * omega * omega / k_e + i_nl
+
+
+@njit(cache=True)
+def steady_voltage(omega: float, k_e: float, r: float, i_nl: float, k_q: float) -> float:
+    """Motor voltage that holds speed ``omega`` (rad/s) in steady state: ``K_e Ω + R i``, V."""
+    return k_e * omega + r * steady_current(omega, k_e, i_nl, k_q)
+
+
+@njit(cache=True)
+def speed_at_current(i_motor: float, k_e: float, i_nl: float, k_q: float) -> float:
+    """Steady speed at which the load takes motor current ``i_motor`` (A): ``√(K_t (i − i_0)/k_Q)``, rad/s."""
+    if i_motor <= i_nl:
+        return 0.0
+    return math.sqrt(k_e * (i_motor - i_nl) / k_q)
+
+
+@njit(cache=True)
+def max_steady_speed(v_motor: float, i_limit: float, k_e: float, r: float, i_nl: float, k_q: float) -> float:
+    """Steady speed at motor voltage ``v_motor`` (V) under an ESC current limit ``i_limit`` (A), rad/s."""
+    return min(steady_speed(v_motor, k_e, r, i_nl, k_q), speed_at_current(i_limit, k_e, i_nl, k_q))
+
+
+@njit(cache=True)
+def throttle_for_thrust(thrust: float, v_batt: float, k_t: float, k_q: float, k_e: float, r: float,
+                        i_nl: float, idle_duty: float) -> float:
+    """Throttle command for a static thrust at battery voltage ``v_batt``, by inverting the steady model.
+
+    ``Ω = √(T/k_T)``, ``V = steady_voltage(Ω)``, ``u = (V/V_b − d_idle)/(1 − d_idle)``.
+    Not clipped (a result above 1 means the thrust is out of reach). Thrust ≤ 0 gives the command
+    for Ω = 0 with no current, i.e. ``−d_idle/(1 − d_idle)``.
+
+    Args:
+        thrust: N. v_batt: V. k_t: N/(rad/s)². k_q: N·m/(rad/s)². k_e: V·s/rad (= K_t).
+        r: Ω. i_nl: no-load current, A. idle_duty: –.
+    """
+    if thrust <= 0.0:
+        return -idle_duty / (1.0 - idle_duty)
+    v = steady_voltage(math.sqrt(thrust / k_t), k_e, r, i_nl, k_q)
+    return (v / v_batt - idle_duty) / (1.0 - idle_duty)
+
+
+@njit(cache=True)
+def steady_pack_voltage(v_oc: float, r_int: float, motor_power: float) -> float:
+    """Pack terminal voltage that delivers ``motor_power`` (W, Σ v_j i_j) from ``v_oc`` through ``r_int``, V.
+
+    The larger root of ``V² − V_oc V + R_int P = 0``; NaN when the pack cannot deliver that power
+    (``P > V_oc² / (4 R_int)``, beyond maximum power transfer).
+    """
+    if r_int == 0.0:
+        return v_oc
+    disc = v_oc * v_oc - 4.0 * r_int * motor_power
+    if disc < 0.0:
+        return math.nan
+    return 0.5 * (v_oc + math.sqrt(disc))
 
 
 @dataclass(frozen=True)
@@ -51,23 +131,34 @@ class SteadyRotor:
         return self.thrust / GRAVITY * 1e3
 
 
-def steady_omega(v_motor, motor: MotorParams, propeller: PropellerParams):
-    """Steady rotor speed at terminal voltage ``v_motor`` (V) under the static load ``k_Q Ω²``, rad/s."""
-    v = np.asarray(v_motor, dtype=float)
-    b = motor.k_t * motor.k_e / motor.resistance
-    c = motor.k_t * (v / motor.resistance - motor.no_load_current)
-    c = np.maximum(c, 0.0)
-    omega = 2.0 * c / (b + np.sqrt(b * b + 4.0 * propeller.k_q * c))
+_steady_speed_v = np.vectorize(steady_speed, otypes=[float])
+
+
+def steady_omega(v_motor, motor, propeller):
+    """Steady rotor speed at terminal voltage ``v_motor`` (V, scalar or array) under ``k_Q Ω²``, rad/s."""
+    omega = _steady_speed_v(np.asarray(v_motor, dtype=float), motor.k_e, motor.resistance, motor.no_load_current,
+                            propeller.k_q)
     return omega if omega.ndim else float(omega)
 
 
-def steady_rotor(throttle, v_supply, params: PropulsionParams = DEFAULT_PROPULSION) -> SteadyRotor:
-    """Static bench steady state at throttle ``u`` with the supply voltage held at ``v_supply`` (V)."""
+def steady_rotor(throttle, v_supply, params: PropulsionParams = DEFAULT_PROPULSION, *,
+                 current_limit: bool = True) -> SteadyRotor:
+    """Static bench steady state at throttle ``u`` with the supply voltage held at ``v_supply`` (V).
+
+    With ``current_limit`` the ESC's limit (``params.esc.current_limit``) caps the motor current: the
+    ESC lowers its duty until the motor draws the limit.
+    """
     u = np.clip(np.asarray(throttle, dtype=float), 0.0, 1.0)
     d = params.esc.idle_duty + (1.0 - params.esc.idle_duty) * u
     v = d * np.asarray(v_supply, dtype=float)
     m, p = params.motor, params.propeller
     omega = np.asarray(steady_omega(v, m, p))
+    if current_limit:
+        w_lim = speed_at_current(params.esc.current_limit, m.k_e, m.no_load_current, p.k_q)
+        limited = omega > w_lim
+        omega = np.where(limited, w_lim, omega)
+        v = np.where(limited, m.k_e * omega + m.resistance * params.esc.current_limit, v)
+        d = v / np.asarray(v_supply, dtype=float)
     i = (v - m.k_e * omega) / m.resistance
     out = dict(duty=d, motor_voltage=v, omega=omega, motor_current=i, supply_current=d * i,
                thrust=p.k_t * omega**2, torque=p.k_q * omega**2)
@@ -76,25 +167,30 @@ def steady_rotor(throttle, v_supply, params: PropulsionParams = DEFAULT_PROPULSI
     return SteadyRotor(**out)
 
 
-@njit(cache=True)
-def throttle_for_thrust(thrust: float, v_batt: float, k_t: float, k_q: float, k_e: float, r: float,
-                        i_nl: float, idle_duty: float) -> float:
-    """Throttle command for a static thrust at battery voltage ``v_batt``, by inverting the steady model.
+def full_throttle(v_oc: float, params: PropulsionParams = DEFAULT_PROPULSION, motors: int = 4) -> SteadyRotor:
+    """Static steady state of ``motors`` motors at full throttle on a pack at open-circuit ``v_oc`` (V).
 
-    ``Ω = √(T/k_T)``, ``i = k_Q Ω²/K_t + i_0``, ``V = K_e Ω + R i``, ``u = (V/V_b − d_idle)/(1 − d_idle)``.
-    Not clipped (a result above 1 means the thrust is out of reach). Thrust ≤ 0 gives the command
-    for Ω = 0 with no current, i.e. ``−d_idle/(1 − d_idle)``.
-
-    Args:
-        thrust: N. v_batt: V. k_t: N/(rad/s)². k_q: N·m/(rad/s)². k_e: V·s/rad (= K_t).
-        r: Ω. i_nl: no-load current, A. idle_duty: –.
+    The pack sags with the current drawn; the terminal voltage ``V_b`` is the largest root of
+    ``V_b − V_oc + R_int · motors · d i(V_b) = 0`` (the stable operating point; with the ESC's current
+    limit active the balance can have a second, unstable root below the maximum-power point), bracketed
+    by scanning down from ``V_oc`` and refined by Brent's method to ~1e-14 relative. Returns one motor's
+    state; its ``supply_current`` is the per-ESC battery current, and ``motor_voltage / duty`` is ``V_b``.
     """
-    if thrust <= 0.0:
-        return -idle_duty / (1.0 - idle_duty)
-    omega = np.sqrt(thrust / k_t)
-    i = k_q * omega * omega / k_e + i_nl
-    v = k_e * omega + r * i
-    return (v / v_batt - idle_duty) / (1.0 - idle_duty)
+    from scipy.optimize import brentq
+
+    r_int = params.battery.internal_resistance
+
+    def residual(vb: float) -> float:
+        s = steady_rotor(1.0, vb, params)
+        return vb - v_oc + r_int * motors * s.supply_current
+
+    if v_oc <= 0.0 or residual(v_oc) <= 0.0:
+        return steady_rotor(1.0, max(v_oc, 0.0), params)
+    grid = np.linspace(v_oc, 0.0, 257)[:-1]
+    below = next(k for k in range(1, len(grid) + 1) if k == len(grid) or residual(grid[k]) < 0.0)
+    lo = grid[below] if below < len(grid) else 1e-12 * v_oc
+    vb = brentq(residual, lo, grid[below - 1], xtol=1e-15 * v_oc, rtol=1e-15, maxiter=500)
+    return steady_rotor(1.0, vb, params)
 
 
 def hover_throttle(thrust_per_motor, v_batt, params: PropulsionParams = DEFAULT_PROPULSION):
@@ -150,7 +246,7 @@ def fit_bench(rows=BENCH_ROWS, params: PropulsionParams = DEFAULT_PROPULSION) ->
                        esc=replace(params.esc, idle_duty=d_idle))
 
     def residuals(x):
-        s = steady_rotor(rows[:, 0], rows[:, 1], make(x))
+        s = steady_rotor(rows[:, 0], rows[:, 1], make(x), current_limit=False)
         return np.column_stack([s.thrust_g / rows[:, 4] - 1, s.rpm / rows[:, 3] - 1,
                                 s.supply_current / rows[:, 2] - 1]).ravel()
 

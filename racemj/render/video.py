@@ -19,7 +19,7 @@ import mujoco
 import numpy as np
 
 from ..errors import RacemjError
-from ..sim.layout import T_COL
+from ..sim.state import T_COL
 
 CAMERAS = ("fpv", "chase", "top")
 POLE_RGBA = (1.0, 0.45, 0.0, 1.0)
@@ -184,7 +184,7 @@ class _FrameObserver:
             return
         rows = trace if self.prev is None else np.vstack([self.prev[None, :], trace])
         if self.prev is None:
-            self.t0 = float(rows[0, 0])
+            self.t0 = 0.0  # frames at k/fps of simulated time since reset (the first trace row closes 0 → 1/trace_hz)
         dt = np.diff(rows[:, 0], prepend=rows[0, 0])
         omega = rows[:, T_COL["omega1"]:T_COL["omega1"] + 4]
         angles = self.angle + np.cumsum(omega * dt[:, None], axis=0)

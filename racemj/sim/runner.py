@@ -8,7 +8,6 @@ the splits of a lap add up to its lap time.
 
 from __future__ import annotations
 
-import enum
 import math
 from dataclasses import dataclass, field
 from typing import Protocol
@@ -20,21 +19,11 @@ from ..conventions import MAH
 from ..guidance.params import PilotParams
 from ..tracks.track import Track
 from ..vehicle import Vehicle
-from .layout import *  # noqa: F403
 from .simulator import Simulator
+from .state import T_COL, TRACE_COLUMNS, ExitStatus, Mode
 
-
-class ExitStatus(enum.IntEnum):
-    """Why an episode ended."""
-
-    RUNNING = RUNNING
-    COMPLETED = COMPLETED
-    TIMEOUT = TIMEOUT
-    CRASH_GROUND = CRASH_GROUND
-    CRASH_POLE = CRASH_POLE
-    CRASH_TILT = CRASH_TILT
-    CRASH_RATE = CRASH_RATE
-    NUMERICAL = NUMERICAL
+SATURATION_WARNING = 0.2
+"""Fraction of a run's time with the mixer saturated above which the summary carries a warning."""
 
 
 class Observer(Protocol):
@@ -84,13 +73,27 @@ class EpisodeResult:
     energy_wh: float
     charge_mah: float
     min_battery_v: float
+    min_cell_v: float
     peak_current_a: float
+    peak_battery_current_a: float
+    esc_limit_time_s: tuple[float, ...]
     saturation_time_s: float
     vortex_ring_time_s: float
     gate_misses: int
     hover_thrust_n: tuple[float, ...]
     hover_voltage_v: tuple[float, ...]
+    warnings: tuple[str, ...] = ()
     extra: dict = field(default_factory=dict)
+
+    @property
+    def best_lap_s(self) -> float:
+        """Fastest completed lap, s (NaN if none)."""
+        return min(self.lap_times_s) if self.lap_times_s else math.nan
+
+    @property
+    def mean_current_a(self) -> float:
+        """Mean pack current over the run, charge ÷ time, A."""
+        return self.charge_mah * MAH / self.sim_time_s if self.sim_time_s > 0 else math.nan
 
     def as_dict(self) -> dict:
         """The ``summary.json`` / ``--json`` view."""
@@ -100,11 +103,16 @@ class EpisodeResult:
             "splits_s": list(self.splits_s), "pass_times_s": list(self.pass_times_s),
             "max_speed_m_s": self.max_speed_m_s, "mean_speed_m_s": self.mean_speed_m_s,
             "max_tilt_deg": self.max_tilt_deg, "max_rate_deg_s": self.max_rate_deg_s, "energy_wh": self.energy_wh,
-            "charge_mah": self.charge_mah, "min_battery_v": self.min_battery_v, "peak_current_a": self.peak_current_a,
+            "best_lap_s": self.best_lap_s, "mean_lap_s": self.lap_time_s,
+            "charge_mah": self.charge_mah, "mean_current_a": self.mean_current_a,
+            "min_battery_v": self.min_battery_v, "min_cell_v": self.min_cell_v,
+            "peak_current_a": self.peak_current_a, "peak_battery_current_a": self.peak_battery_current_a,
+            "esc_limit_time_s": list(self.esc_limit_time_s),
             "saturation_time_s": self.saturation_time_s, "vortex_ring_time_s": self.vortex_ring_time_s,
             "gate_misses": self.gate_misses, "hover_thrust_n": list(self.hover_thrust_n),
             "hover_voltage_v": list(self.hover_voltage_v),
             "segments": [s.as_dict() for s in self.segments],
+            "warnings": list(self.warnings),
         }
         out.update(self.extra)
         return _json_safe(out)
@@ -164,21 +172,20 @@ def fly(vehicle: Vehicle, track: Track, *, gains: CascadeGains | None = None, pi
     start = np.array(track.start_position_W, dtype=float)
     start[2] = max(start[2], 0.5)  # the run starts hovering; a start on the ground is lifted to 0.5 m
     sim.reset(start, track.start_yaw)
-    sim.set_command(MODE_PILOT)
-    timeout = timeout_s if timeout_s is not None else default_timeout(track)
-    sim.P[P_TIMEOUT_STEPS] = round(timeout / sim.dt)
-    sim.P[P_PASSES] = track.laps * len(track.waypoints_W) + 1
+    sim.set_command(Mode.PILOT)
+    sim.set_timeout(timeout_s if timeout_s is not None else default_timeout(track))
+    sim.set_passes(track.laps * len(track.waypoints_W) + 1)
     for obs in observers:
         obs.on_reset(sim)
     chunk = max(every, round(chunk_s / sim.dt) // every * every)
     traces = []
-    status = RUNNING
-    while status == RUNNING:
+    status = ExitStatus.RUNNING
+    while status == ExitStatus.RUNNING:
         status = sim.step(chunk, trace_every=every)
         traces.append(sim.trace.copy())
         for obs in observers:
             obs.on_chunk(sim, traces[-1])
-    trace = np.concatenate(traces) if traces else np.zeros((0, T_SIZE))
+    trace = np.concatenate(traces) if traces else np.zeros((0, len(TRACE_COLUMNS)))
     result = summarize(sim, track, ExitStatus(status))
     for obs in observers:
         obs.on_end(sim, result)
@@ -187,32 +194,40 @@ def fly(vehicle: Vehicle, track: Track, *, gains: CascadeGains | None = None, pi
 
 def summarize(sim: Simulator, track: Track, status: ExitStatus) -> EpisodeResult:
     """Turn the simulator's accumulated metrics into an :class:`EpisodeResult`."""
-    S = sim.S
+    st, m = sim.S[0], sim.M[0]
     n = len(track.waypoints_W)
-    passes = sim.splits[: int(min(S[S_PASSED], len(sim.splits)))]
+    passes = sim.splits[: int(min(st["passed"], len(sim.splits)))]
     laps_done = max(0, (len(passes) - 1) // n)
     lap_times = tuple(float(passes[(lap + 1) * n] - passes[lap * n]) for lap in range(laps_done))
     splits = tuple(float(x) for x in np.diff(passes))
     segments = []
     for k in range(n):
         # leg k → k+1 (1-based) is flown with target index k+1 (0-based, mod n): that row holds its metrics
-        row = (k + 1) % n
-        seg = sim.seg[row]
+        seg = sim.seg[(k + 1) % n]
         split = splits[k] if k < len(splits) else math.nan
         segments.append(SegmentResult(
             from_wp=k + 1, to_wp=(k + 1) % n + 1, split_s=split,
-            effort_v_min=float(seg[SEG_EFFORT_MIN]), effort_v_max=float(seg[SEG_EFFORT_MAX]),
-            thrust_dev_n_max=tuple(float(x) for x in seg[SEG_THRUST_MAX:SEG_THRUST_MAX + 4]),
-            thrust_dev_n_min=tuple(float(x) for x in seg[SEG_THRUST_MIN:SEG_THRUST_MIN + 4])))
-    steps = max(S[S_STEP], 1.0)
+            effort_v_min=float(seg["effort_min"]), effort_v_max=float(seg["effort_max"]),
+            thrust_dev_n_max=tuple(float(x) for x in seg["thrust_dev_max"]),
+            thrust_dev_n_min=tuple(float(x) for x in seg["thrust_dev_min"])))
+    steps = max(int(st["step"]), 1)
+    sim_time = int(st["step"]) * sim.dt
+    sat_time = float(m["sat_steps"] * sim.dt)
+    warnings = []
+    if sim_time > 0 and sat_time > SATURATION_WARNING * sim_time:
+        warnings.append(f"the mixer saturated {100 * sat_time / sim_time:.0f} % of the run "
+                        f"(> {100 * SATURATION_WARNING:.0f} %): the gains or the pilot ask more than this airframe gives")
     return EpisodeResult(
-        airframe=sim.vehicle.name, track=track.name, laps=track.laps, status=status, sim_time_s=float(S[S_STEP] * sim.dt),
+        airframe=sim.vehicle.name, track=track.name, laps=track.laps, status=status, sim_time_s=float(sim_time),
         lap_time_s=float(sum(lap_times)) / max(len(lap_times), 1) if status == ExitStatus.COMPLETED else math.nan,
         lap_times_s=lap_times, splits_s=splits, pass_times_s=tuple(float(x) for x in passes),
-        segments=tuple(segments), max_speed_m_s=float(S[S_MAX_SPEED]), mean_speed_m_s=float(S[S_SPEED_SUM] / steps),
-        max_tilt_deg=math.degrees(S[S_MAX_TILT]), max_rate_deg_s=math.degrees(S[S_MAX_RATE]),
-        energy_wh=float(S[S_ENERGY] / 3600.0), charge_mah=float(S[S_CHARGE] / MAH), min_battery_v=float(S[S_MIN_VBATT]),
-        peak_current_a=float(S[S_PEAK_CURRENT]), saturation_time_s=float(S[S_SAT_STEPS] * sim.dt),
-        vortex_ring_time_s=float(S[S_VRS_STEPS] * sim.dt / 4.0), gate_misses=int(S[S_MISSES]),
+        segments=tuple(segments), max_speed_m_s=float(m["max_speed"]), mean_speed_m_s=float(m["speed_sum"] / steps),
+        max_tilt_deg=math.degrees(m["max_tilt"]), max_rate_deg_s=math.degrees(m["max_rate"]),
+        energy_wh=float(m["energy"] / 3600.0), charge_mah=float(m["charge"] / MAH),
+        min_battery_v=float(m["min_vbatt"]), min_cell_v=float(m["min_vbatt"] / sim.vehicle.propulsion.battery.cells),
+        peak_current_a=float(np.max(m["peak_current"])), peak_battery_current_a=float(m["peak_ibatt"]),
+        esc_limit_time_s=tuple(float(x) * sim.dt for x in m["limit_steps"]), saturation_time_s=sat_time,
+        vortex_ring_time_s=float(m["vrs_steps"] * sim.dt / 4.0), gate_misses=int(m["misses"]),
         hover_thrust_n=tuple(float(x) for x in sim.hover_thrust), hover_voltage_v=tuple(float(x) for x in sim.hover_voltage),
+        warnings=tuple(warnings),
     )

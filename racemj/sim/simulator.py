@@ -9,51 +9,25 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 
 import mujoco
 import numpy as np
 
-from ..airframe.mass import assembly_mass
 from ..control.allocation import allocation_matrix, mixer_matrix
 from ..control.attitude import tilt_acceleration_limit
-from ..control.gains import DEFAULT_GAINS, POS_X, POS_Y, CascadeGains, load_gains
+from ..control.gains import POS_X, POS_Y, CascadeGains
 from ..control.pid import OUT_MAX, OUT_MIN, PID_STATE_SIZE
 from ..conventions import AIR_DENSITY, GRAVITY
 from ..errors import RacemjError
-from ..guidance.params import PilotParams, default_pilot
+from ..guidance.params import PilotParams, check_pilot_against_tilt, default_pilot
 from ..guidance.pilot import OUT_SIZE, pilot_reset, turn_speeds
-from ..mjcf import build_spec, precise_xml, scene_spec_xml
-from ..paths import MODELS_DIR
 from ..physics.propeller import hover_induced_velocity
 from ..tracks.track import GATE_COLS, Track
 from ..vehicle import Vehicle
 from . import kernel
-from .layout import *  # noqa: F403
-
-
-def model_dir(name: str) -> Path:
-    """Folder of a shipped generated model, ``models/<NAME>``."""
-    return MODELS_DIR / name
-
-
-def compile_model(vehicle: Vehicle) -> mujoco.MjModel:
-    """The vehicle's MuJoCo model with its scene: the committed files for a seed airframe,
-    otherwise generated in memory from the same builder (same result, see tests)."""
-    scene = model_dir(vehicle.name) / "scene.xml"
-    if vehicle.is_seed and scene.is_file():
-        return mujoco.MjModel.from_xml_path(str(scene))
-    spec = build_spec(vehicle.airframe, assembly_mass(vehicle.airframe))
-    drone_xml = precise_xml(spec)
-    return mujoco.MjModel.from_xml_string(scene_spec_xml("drone.xml", vehicle.name), {"drone.xml": drone_xml.encode()})
-
-
-def default_gains(vehicle: Vehicle) -> CascadeGains:
-    """Tuned gains saved with the model (``models/<NAME>/gains.yaml``) if present, else the defaults."""
-    path = model_dir(vehicle.name) / "gains.yaml"
-    if vehicle.is_seed and path.is_file():
-        return load_gains(path)
-    return DEFAULT_GAINS
+from .limits import CRASH_LIMITS, CrashLimits
+from .models import compile_model, gains_for, model_dir  # noqa: F401 - model_dir re-exported for callers
+from .state import METRICS, PARAMS, SEGMENT, STATE, TRACE, ExitStatus, Mode, trace_matrix
 
 
 @dataclass(frozen=True)
@@ -112,14 +86,20 @@ class Simulator:
 
     Args:
         vehicle: the airframe and propulsion (:func:`racemj.vehicle.load_vehicle`).
-        gains: cascade gains; default: the tuned gains saved with the model.
+        gains: cascade gains; default: the designed gains of the registry (:func:`racemj.sim.models.gains_for`).
         track: track for the pilot mode (poles also end the run on contact).
         pilot: pilot parameters; default :func:`racemj.guidance.params.default_pilot`.
         model: a compiled model to use instead of the vehicle's own (tests).
+        limits: where a run ends (:data:`racemj.sim.limits.CRASH_LIMITS`).
+
+    The compiled step works on the records of :mod:`racemj.sim.state`: :attr:`P` (parameters),
+    :attr:`S` (state), :attr:`M` (metrics); settings change through methods (:meth:`set_timeout`,
+    :meth:`set_passes`, :meth:`set_check_exit`), never by writing into :attr:`P`.
     """
 
     def __init__(self, vehicle: Vehicle, *, gains: CascadeGains | None = None, track: Track | None = None,
-                 pilot: PilotParams | None = None, model: mujoco.MjModel | None = None) -> None:
+                 pilot: PilotParams | None = None, model: mujoco.MjModel | None = None,
+                 limits: CrashLimits = CRASH_LIMITS) -> None:
         self.vehicle = vehicle
         self.model = model if model is not None else compile_model(vehicle)
         self.data = mujoco.MjData(self.model)
@@ -127,70 +107,80 @@ class Simulator:
         if not self.dt > 0:
             raise RacemjError(f"model: timestep = {self.dt}: must be > 0 s")
         self.geometry = read_geometry(self.model)
-        self.gains = gains if gains is not None else default_gains(vehicle)
+        self.gains = gains if gains is not None else gains_for(vehicle)
         self.pilot = pilot if pilot is not None else default_pilot()
+        check_pilot_against_tilt(self.pilot, self.gains.max_tilt)
         self.track = track
+        self.limits = limits
         prop = vehicle.propulsion
         g = self.geometry
         self.allocation = allocation_matrix(g.rotor_B - g.com_B, g.spin, prop.propeller.k_q / prop.propeller.k_t)
         self.mixer = mixer_matrix(self.allocation)
         self.P = self._pack_params()
-        self.S = np.zeros(S_SIZE)
-        self.C = np.zeros(CMD_SIZE)
-        self.mode = MODE_THROTTLE
+        self.S = STATE.zeros()
+        self.M = METRICS.zeros()
+        self.cmd = np.zeros(4)
         self.pid = np.zeros((self.gains.as_array().shape[0], PID_STATE_SIZE))
         self.gain_rows = self.gains.as_array()
         # the x–y position loops' acceleration is cut by the tilt limit after the PID; tighten their output
         # limits to that acceleration so the anti-windup clamp sees the saturation that really happens
-        a_tilt = tilt_acceleration_limit(min(self.gains.max_tilt, self.pilot.max_tilt))
+        a_tilt = tilt_acceleration_limit(self.gains.max_tilt)
         for row in (POS_X, POS_Y):
             self.gain_rows[row, OUT_MIN] = max(self.gain_rows[row, OUT_MIN], -a_tilt)
             self.gain_rows[row, OUT_MAX] = min(self.gain_rows[row, OUT_MAX], a_tilt)
         self.pilot_p = self.pilot.as_array()
         self.pilot_out = np.zeros(OUT_SIZE)
         self._set_track(track)
-        self.trace = np.zeros((0, T_SIZE))
+        self._trace_rows = TRACE.zeros(0)
         self.soc_tab = prop.battery.soc_table
         self.volt_tab = prop.battery.cell_voltage_table
         self.hover_voltage = np.zeros(4)
         self.hover_thrust = np.zeros(4)
-        self.check_exit = True
 
     # -- packing ------------------------------------------------------------------------------------------------
     def _pack_params(self) -> np.ndarray:
         prop = self.vehicle.propulsion
         m, pp, b = prop.motor, prop.propeller, prop.battery
         n_rate, n_att, n_pos, n_alt = self.gains.steps_per_tick(1.0 / self.dt)
-        P = np.zeros(P_SIZE)
-        P[P_DT] = self.dt
-        P[P_MASS] = self.geometry.mass
-        P[P_KE] = m.k_e
-        P[P_R] = m.resistance
-        P[P_L] = m.inductance
-        P[P_I0] = m.no_load_current
-        P[P_KT] = pp.k_t
-        P[P_KQ] = pp.k_q
-        P[P_BEM] = pp.bem_slope(AIR_DENSITY)
-        P[P_RHO] = AIR_DENSITY
-        P[P_AREA] = pp.disc_area
-        P[P_IDLE] = prop.esc.idle_duty
-        P[P_CELLS] = b.cells
-        P[P_CAPACITY] = b.capacity
-        P[P_RINT] = b.internal_resistance
-        P[P_CDA_X:P_CDA_Z + 1] = prop.drag.as_array()
-        P[P_FRAME_BODY] = self.model.body("frame").id
-        P[P_ROTOR_BODY] = self.model.body("rotor1").id
-        P[P_N_RATE], P[P_N_ATT], P[P_N_POS], P[P_N_ALT] = n_rate, n_att, n_pos, n_alt
-        P[P_MAX_TILT] = min(self.gains.max_tilt, self.pilot.max_tilt)
-        P[P_TILT_CRASH] = math.radians(110.0)
-        P[P_RATE_CRASH] = math.radians(2500.0)
-        P[P_GROUND_Z] = 0.02
-        P[P_DRONE_RADIUS] = float(np.max(np.linalg.norm(self.geometry.rotor_B[:, :2], axis=1))
+        P = PARAMS.zeros()
+        p = P[0]
+        p["dt"] = self.dt
+        p["mass"] = self.geometry.mass
+        p["com_B"] = self.geometry.com_B
+        p["rotor_B"] = self.geometry.rotor_B
+        p["spin"] = self.geometry.spin
+        p["frame_body"] = self.model.body("frame").id
+        p["rotor_body"] = self.model.body("rotor1").id
+        p["k_e"] = m.k_e
+        p["r_motor"] = m.resistance
+        p["l_motor"] = m.inductance
+        p["i_no_load"] = m.no_load_current
+        p["idle_duty"] = prop.esc.idle_duty
+        p["i_limit"] = prop.esc.current_limit
+        p["cells"] = b.cells
+        p["capacity"] = b.capacity
+        p["r_int"] = b.internal_resistance
+        p["cutoff_cell_v"] = b.cutoff_cell_voltage
+        p["cutoff_hold"] = b.cutoff_hold
+        p["k_t"] = pp.k_t
+        p["k_q"] = pp.k_q
+        p["bem_slope"] = pp.bem_slope(AIR_DENSITY)
+        p["rho"] = AIR_DENSITY
+        p["disc_area"] = pp.disc_area
+        p["v_hover_inflow"] = hover_induced_velocity(self.geometry.mass * GRAVITY / 4, AIR_DENSITY, pp.disc_area)
+        p["cda_B"] = prop.drag.as_array()
+        p["n_rate"], p["n_att"], p["n_pos"], p["n_alt"] = n_rate, n_att, n_pos, n_alt
+        p["max_tilt"] = self.gains.max_tilt
+        p["velocity_gain"] = self.pilot.velocity_gain
+        p["timeout_steps"] = np.inf
+        p["check_exit"] = 1
+        lim = self.limits
+        p["tilt_crash"] = lim.tilt
+        p["rate_crash"] = lim.rate
+        p["ground_z"] = lim.ground_z
+        p["speed_limit"] = lim.speed
+        p["drone_radius"] = float(np.max(np.linalg.norm(self.geometry.rotor_B[:, :2], axis=1))
                                   + 0.5 * self.vehicle.airframe.prop.diameter)
-        P[P_TIMEOUT_STEPS] = np.inf
-        P[P_V_HOVER_INFLOW] = hover_induced_velocity(self.geometry.mass * GRAVITY / 4, AIR_DENSITY, pp.disc_area)
-        P[P_SPEED_LIMIT] = 150.0
-        P[P_COM_X:P_COM_Z + 1] = self.geometry.com_B
         return P
 
     def _set_track(self, track: Track | None) -> None:
@@ -199,7 +189,7 @@ class Simulator:
             self.gates = np.zeros((1, GATE_COLS))
             self.v_turn = np.zeros(1)
             self.poles = np.zeros((0, 4))
-            self.seg = np.zeros((1, SEG_SIZE))
+            self.seg = SEGMENT.zeros(1)
             self.splits = np.zeros(0)
             return
         self.waypoints = np.ascontiguousarray(track.waypoints_W, dtype=np.float64)
@@ -207,9 +197,21 @@ class Simulator:
         self.v_turn = np.ascontiguousarray(turn_speeds(track, self.pilot), dtype=np.float64)
         poles = [[p[0], p[1], gate.pole_radius, gate.pole_height] for gate in track.gates for p in gate.poles_W()]
         self.poles = np.array(poles, dtype=np.float64).reshape(-1, 4)
-        n = len(self.waypoints)
-        self.seg = np.zeros((n, SEG_SIZE))
-        self.splits = np.zeros(track.laps * n + 1)
+        self.seg = SEGMENT.zeros(len(self.waypoints))
+        self.splits = np.zeros(track.laps * len(self.waypoints) + 1)
+
+    # -- settings -----------------------------------------------------------------------------------------------
+    def set_timeout(self, seconds: float) -> None:
+        """End runs with TIMEOUT after ``seconds`` of simulated time (``inf``: never)."""
+        self.P[0]["timeout_steps"] = round(seconds / self.dt) if np.isfinite(seconds) else np.inf
+
+    def set_passes(self, passes: int) -> None:
+        """Waypoint passes that complete a pilot run (laps × waypoints + 1: the start gate twice)."""
+        self.P[0]["passes"] = int(passes)
+
+    def set_check_exit(self, on: bool) -> None:
+        """Evaluate the exit conditions (crash, completion, timeout, battery) after every step or not."""
+        self.P[0]["check_exit"] = 1 if on else 0
 
     # -- state --------------------------------------------------------------------------------------------------
     def reset(self, position_W=(0.0, 0.0, 1.0), yaw: float = 0.0, *, hover: bool = True, soc: float = 1.0) -> None:
@@ -223,9 +225,11 @@ class Simulator:
         mujoco.mj_resetData(self.model, self.data)
         self.data.qpos[0:3] = position_W
         self.data.qpos[3:7] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
-        S = self.S
-        S[:] = 0.0
-        S[S_SOC] = soc
+        self.S[:] = np.zeros(1, dtype=self.S.dtype)
+        self.M[:] = np.zeros(1, dtype=self.M.dtype)
+        s = self.S[0]
+        s["soc"] = soc
+        s["mode"] = int(Mode.THROTTLE)
         kernel.reset_pids(self.pid)
         trim = solve_hover(self, soc=soc)
         self.trim = trim
@@ -233,58 +237,80 @@ class Simulator:
         self.hover_thrust = trim.thrust.copy()
         if hover:
             self.data.qvel[6:10] = trim.rotor_speed
-            S[S_CURRENT:S_CURRENT + 4] = trim.current
-            S[S_CURRENT_MEAN:S_CURRENT_MEAN + 4] = trim.current
-            S[S_THROTTLE:S_THROTTLE + 4] = trim.throttle
-            S[S_TCMD:S_TCMD + 4] = trim.thrust
-            S[S_THRUST:S_THRUST + 4] = trim.thrust  # hover: thrust effectiveness 1 from the first step
-            S[S_VBATT] = trim.vbatt
-            S[S_COLLECTIVE] = trim.thrust.sum()
+            s["current"] = trim.current
+            s["current_mean"] = trim.current
+            s["throttle"] = trim.throttle
+            s["thrust_cmd"] = trim.thrust
+            s["thrust"] = trim.thrust  # hover: thrust effectiveness 1 from the first step
+            s["vmotor"] = trim.motor_voltage
+            s["vbatt"] = trim.vbatt
+            s["ibatt"] = trim.battery_current
+            s["wrench"][0] = trim.thrust.sum()
             self.data.ctrl[:] = trim.motor_torque
         else:
-            S[S_VBATT] = self.vehicle.propulsion.battery.full_voltage
-        S[S_ATT_REF + 2] = yaw
-        S[S_MIN_VBATT] = S[S_VBATT]
-        S[S_PREV:S_PREV + 3] = position_W
-        self.seg[:, SEG_EFFORT_MIN] = np.inf
-        self.seg[:, SEG_EFFORT_MAX] = -np.inf
-        self.seg[:, SEG_THRUST_MAX:SEG_THRUST_MAX + 4] = -np.inf
-        self.seg[:, SEG_THRUST_MIN:SEG_THRUST_MIN + 4] = np.inf
+            s["vbatt"] = trim.v_oc
+        s["att_ref"][2] = yaw
+        s["yaw_ref"] = yaw
+        s["z_ref"] = float(position_W[2])
+        s["prev_pos"] = position_W
+        self.M[0]["min_vbatt"] = s["vbatt"]
+        seg = self.seg
+        seg["effort_min"] = np.inf
+        seg["effort_max"] = -np.inf
+        seg["thrust_dev_max"] = -np.inf
+        seg["thrust_dev_min"] = np.inf
         self.splits[:] = np.nan
         pilot_reset(self.pilot_out, yaw, 0.0, float(position_W[2]))
         mujoco.mj_forward(self.model, self.data)
 
     def set_command(self, mode: int, command=(0.0, 0.0, 0.0, 0.0)) -> None:
-        """Select a command mode (``MODE_*`` of :mod:`racemj.sim.layout`) and its 4 values."""
-        self.mode = int(mode)
-        self.C[:] = command
+        """Select a command mode (:class:`racemj.sim.state.Mode`) and its 4 values."""
+        self.S[0]["mode"] = int(Mode(mode))
+        self.cmd[:] = command
+
+    @property
+    def mode(self) -> Mode:
+        return Mode(int(self.S[0]["mode"]))
 
     def step(self, n: int = 1, *, trace_every: int = 0) -> int:
         """Advance ``n`` physics steps in compiled code; returns the exit status (``RUNNING`` = 0).
 
-        With ``trace_every`` > 0 a row of :data:`TRACE_COLUMNS` is recorded every that many steps
-        into :attr:`trace` (replaced by this call).
+        With ``trace_every`` > 0 a :data:`~racemj.sim.state.TRACE` row closes every that many steps (kinematics at
+        the row, electrical and thrust quantities as means over the interval) into :attr:`trace` (replaced by this
+        call). Rows fall on multiples of ``trace_every`` steps since reset.
         """
-        self.P[P_TRACE_EVERY] = trace_every
+        self.P[0]["trace_every"] = trace_every
         rows = n // trace_every + 1 if trace_every > 0 else 0
-        if self.trace.shape[0] != rows:
-            self.trace = np.zeros((rows, T_SIZE))
-        self.S[S_TRACE_ROWS] = 0
+        if self._trace_rows.shape[0] != rows:
+            self._trace_rows = TRACE.zeros(rows)
+        self.S[0]["trace_rows"] = 0
         d = self.data
         status = kernel.run_steps(
-            int(n), self.model._address, d._address, d.qpos, d.qvel, d.ctrl, d.xfrc_applied, self.P, self.S,
-            self.C, self.mode, self.geometry.spin, self.geometry.rotor_B, self.mixer, self.soc_tab, self.volt_tab,
-            self.gain_rows, self.pid, self.pilot_p, self.pilot_out, self.waypoints, self.gates, self.v_turn,
-            self.poles, self.splits, self.seg, self.hover_voltage, self.hover_thrust, self.trace, self.check_exit)
-        if trace_every > 0:
-            self.trace = self.trace[: int(self.S[S_TRACE_ROWS])]
+            int(n), (self.model._address, d._address, d.qpos, d.qvel, d.ctrl, d.xfrc_applied), self.P, self.S,
+            self.M, (self.cmd, self.gain_rows, self.pid, self.mixer), (self.soc_tab, self.volt_tab),
+            (self.pilot_p, self.pilot_out), (self.waypoints, self.gates, self.v_turn, self.poles, self.splits),
+            (self.seg, self.hover_voltage, self.hover_thrust), self._trace_rows)
         return int(status)
+
+    @property
+    def trace_records(self) -> np.ndarray:
+        """The rows of the last :meth:`step` as :data:`~racemj.sim.state.TRACE` records."""
+        return self._trace_rows[: int(self.S[0]["trace_rows"])]
+
+    @property
+    def trace(self) -> np.ndarray:
+        """The rows of the last :meth:`step` as a float matrix, columns :data:`~racemj.sim.state.TRACE_COLUMNS`."""
+        return trace_matrix(self.trace_records)
 
     # -- convenient views ---------------------------------------------------------------------------------------
     @property
+    def status(self) -> ExitStatus:
+        return ExitStatus(int(self.S[0]["status"]))
+
+    @property
     def time(self) -> float:
         """Simulated time since reset, s."""
-        return self.S[S_STEP] * self.dt
+        return int(self.S[0]["step"]) * self.dt
 
     @property
     def position_W(self) -> np.ndarray:
@@ -298,4 +324,4 @@ class Simulator:
     @property
     def thrust(self) -> np.ndarray:
         """Rotor thrusts of the last step, N, (4,)."""
-        return self.S[S_THRUST:S_THRUST + 4].copy()
+        return self.S[0]["thrust"].copy()

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..sim.layout import T_COL
+from ..sim.state import T_COL
 from ..sim.runner import Episode
 from ..tracks import plot_track
 from ..tracks.track import Track

@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import RacemjError
-from ..sim.layout import T_COL
+from ..sim.state import T_COL
 
 TRAIL_S = 3.0
 """Length of the drawn trail, s of flight."""

@@ -1,0 +1,156 @@
+"""The cascade's wiring, compiled: outer references → position/altitude → attitude → body rate → mixer → throttles.
+
+One call of :func:`cascade_tick` per physics step ``k``; each loop runs when its divider divides ``k``
+(rates in :class:`racemj.control.gains.CascadeGains`). It needs no MuJoCo: it reads the vehicle's
+pose and velocity from plain arrays and writes its outputs into the step's state record, so it is
+tested on its own (``tests/test_oracle.py``) against a plain-Python reference.
+
+Arguments shared by the functions here:
+
+* ``p`` — a :data:`racemj.sim.state.PARAMS` record (``P[0]``), read only.
+* ``s`` — a :data:`racemj.sim.state.STATE` record (``S[0]``), read and written.
+* ``qpos`` (7 + 4,), ``qvel`` (6 + 4,): free-joint pose ``[p_W, q_WB]`` and velocity ``[v_W, ω_B]`` followed
+  by the rotor hinges (MuJoCo's layout).
+* ``gains``, ``pid``: the PID gains and state rows (:data:`racemj.control.gains.LOOP_NAMES` order).
+* ``mixer``: ``B⁻¹`` of :func:`racemj.control.allocation.mixer_matrix`, (4, 4).
+
+Thrust → throttle inverts the one steady motor model (:func:`racemj.physics.steady.throttle_for_thrust`)
+at the present pack voltage, through each rotor's present inflow effectiveness; the mixer's thrust
+limits come from the same model with the ESC's current limit.
+"""
+
+from __future__ import annotations
+
+import math
+
+from numba import njit
+
+from ..physics.steady import max_steady_speed, throttle_for_thrust
+from .allocation import mix
+from .attitude import attitude_error_rates, thrust_vector_to_attitude
+from .gains import ALT, ATT_ROLL, POS_X, POS_Y, RATE_PITCH, RATE_ROLL, RATE_YAW
+from .pid import pid_step
+
+# command modes (racemj.sim.state.Mode; plain ints so numba folds them)
+MODE_THROTTLE, MODE_RATE, MODE_ATTITUDE, MODE_VELOCITY, MODE_POSITION, MODE_PILOT = range(6)
+
+EFFECTIVENESS_MIN = 0.2
+"""Floor of the inflow effectiveness the inversion divides by (a windmilling rotor would divide by ~0)."""
+
+
+@njit(cache=True)
+def thrust_effectiveness(p, s, omega: float, j: int) -> float:
+    """Thrust of rotor ``j`` in the last step over its static thrust ``k_T Ω²`` at speed ``omega``, –.
+
+    Axial inflow in fast forward flight costs thrust at a given speed (1 in hover); the
+    thrust → throttle inversion divides by it so the commanded thrust is what the rotor delivers.
+    """
+    if omega < 100.0:
+        return 1.0
+    eff = s.thrust[j] / (p.k_t * omega * omega)
+    return min(max(eff, EFFECTIVENESS_MIN), 2.0)
+
+
+@njit(cache=True)
+def thrust_limits(p, s, qvel) -> tuple[float, float]:
+    """Per-rotor thrust the mixer may command, ``(t_min, t_max)`` in N, at today's pack voltage.
+
+    Idle and full throttle through the steady model (with the ESC current limit), times the weakest
+    rotor's inflow effectiveness, at most 1 (a rotor's favourable inflow does not raise the limits).
+    """
+    vbatt = max(s.vbatt, 1e-3)
+    eff = 1.0
+    for j in range(4):
+        eff = min(eff, thrust_effectiveness(p, s, qvel[6 + j], j))
+    w_max = max_steady_speed(vbatt, p.i_limit, p.k_e, p.r_motor, p.i_no_load, p.k_q)
+    w_min = max_steady_speed(p.idle_duty * vbatt, p.i_limit, p.k_e, p.r_motor, p.i_no_load, p.k_q)
+    return p.k_t * eff * w_min * w_min, p.k_t * eff * w_max * w_max
+
+
+@njit(cache=True)
+def thrusts_to_throttles(p, s, qvel) -> None:
+    """``s.throttle`` from ``s.thrust_cmd``: static thrust through the inflow effectiveness, then the
+    steady motor model inverted at the present pack voltage, clipped to [0, 1]."""
+    vbatt = max(s.vbatt, 1e-3)
+    for j in range(4):
+        static = s.thrust_cmd[j] / thrust_effectiveness(p, s, qvel[6 + j], j)
+        u = throttle_for_thrust(static, vbatt, p.k_t, p.k_q, p.k_e, p.r_motor, p.i_no_load, p.idle_duty)
+        s.throttle[j] = min(max(u, 0.0), 1.0)
+
+
+@njit(cache=True)
+def com_xy(p, qpos) -> tuple[float, float]:
+    """World x, y of the centre of mass, m: frame origin + R(q)·com_B (first two rows of R)."""
+    n = math.sqrt(qpos[3] ** 2 + qpos[4] ** 2 + qpos[5] ** 2 + qpos[6] ** 2)
+    w = qpos[3] / n
+    x = qpos[4] / n
+    y = qpos[5] / n
+    z = qpos[6] / n
+    c = p.com_B
+    cx = qpos[0] + (1.0 - 2.0 * (y * y + z * z)) * c[0] + 2.0 * (x * y - w * z) * c[1] + 2.0 * (x * z + w * y) * c[2]
+    cy = qpos[1] + 2.0 * (x * y + w * z) * c[0] + (1.0 - 2.0 * (x * x + z * z)) * c[1] + 2.0 * (y * z - w * x) * c[2]
+    return cx, cy
+
+
+@njit(cache=True)
+def cascade_tick(k: int, p, s, cmd, mode: int, qpos, qvel, gains, pid, mixer) -> None:
+    """The cascade at physics step ``k``: writes ``s``'s references, wrench, thrust commands and throttles.
+
+    ``cmd`` (4,) holds the command of ``mode`` (:class:`racemj.sim.state.Mode`); in pilot mode the outer
+    references come from ``s.vel_cmd``, ``s.z_ref``, ``s.yaw_ref`` (written by the pilot).
+    """
+    dt = p.dt
+    if mode == MODE_THROTTLE:
+        for j in range(4):
+            s.throttle[j] = min(max(cmd[j], 0.0), 1.0)
+        return
+    if mode >= MODE_VELOCITY:
+        if mode != MODE_PILOT:  # the outer references of the velocity and position modes
+            s.z_ref = cmd[2]
+            s.yaw_ref = cmd[3]
+            if mode == MODE_VELOCITY:
+                s.vel_cmd[0] = cmd[0]
+                s.vel_cmd[1] = cmd[1]
+        if k % p.n_pos == 0:
+            dt_pos = p.n_pos * dt
+            if mode == MODE_POSITION:
+                # the x–y loops act on the centre of mass (the frame origin sits h ≈ 25 mm below it, and a
+                # tilt θ would move a measured origin back by h·θ: a right-half-plane zero at √(g/h)); the
+                # estimator's lever-arm compensation, as flight stacks do for an offset IMU
+                x_com, y_com = com_xy(p, qpos)
+                s.acc_des[0] = pid_step(gains[POS_X], pid[POS_X], cmd[0], x_com, dt_pos)
+                s.acc_des[1] = pid_step(gains[POS_Y], pid[POS_Y], cmd[1], y_com, dt_pos)
+            else:
+                # velocity tracking: a = k_v (v_cmd − v)
+                s.acc_des[0] = p.velocity_gain * (s.vel_cmd[0] - qvel[0])
+                s.acc_des[1] = p.velocity_gain * (s.vel_cmd[1] - qvel[1])
+            s.att_ref[2] = s.yaw_ref
+        if k % p.n_alt == 0:
+            s.acc_des[2] = pid_step(gains[ALT], pid[ALT], s.z_ref, qpos[2], p.n_alt * dt)
+    if k % p.n_att == 0:
+        if mode >= MODE_VELOCITY:
+            roll_ref, pitch_ref, f = thrust_vector_to_attitude(s.acc_des, s.att_ref[2], p.max_tilt)
+            s.att_ref[0] = roll_ref
+            s.att_ref[1] = pitch_ref
+            s.wrench[0] = p.mass * f
+        elif mode == MODE_ATTITUDE:
+            s.att_ref[0] = cmd[0]
+            s.att_ref[1] = cmd[1]
+            s.att_ref[2] = cmd[2]
+            s.wrench[0] = cmd[3]
+        if mode >= MODE_ATTITUDE:
+            attitude_error_rates(qpos[3:7], s.att_ref[0], s.att_ref[1], s.att_ref[2],
+                                 gains[ATT_ROLL:ATT_ROLL + 3], pid[ATT_ROLL:ATT_ROLL + 3], p.n_att * dt, s.rate_ref)
+    if k % p.n_rate == 0:
+        if mode == MODE_RATE:
+            s.rate_ref[0] = cmd[0]
+            s.rate_ref[1] = cmd[1]
+            s.rate_ref[2] = cmd[2]
+            s.wrench[0] = cmd[3]
+        dt_rate = p.n_rate * dt
+        s.wrench[1] = pid_step(gains[RATE_ROLL], pid[RATE_ROLL], s.rate_ref[0], qvel[3], dt_rate)
+        s.wrench[2] = pid_step(gains[RATE_PITCH], pid[RATE_PITCH], s.rate_ref[1], qvel[4], dt_rate)
+        s.wrench[3] = pid_step(gains[RATE_YAW], pid[RATE_YAW], s.rate_ref[2], qvel[5], dt_rate)
+        t_min, t_max = thrust_limits(p, s, qvel)
+        s.saturated = 1.0 if mix(s.wrench, mixer, t_min, t_max, s.thrust_cmd) else 0.0
+        thrusts_to_throttles(p, s, qvel)

@@ -1,0 +1,268 @@
+"""The declared records of the compiled step: every field once, with its shape, unit and one line of doc.
+
+Each record is a numpy structured dtype; the compiled code receives a one-element array of it and
+reads ``p = P[0]; p.dt``, which numba compiles to a plain load and caches on disk like any array
+code. Nothing else in the package numbers these fields: the kernel, the simulator, the runner and the
+trace writer use the names.
+
+Records:
+
+* :data:`PARAMS` — constants of a run (physics, limits, loop dividers), written by the simulator.
+* :data:`STATE` — what the step carries from one call to the next (propulsion, controller, pilot).
+* :data:`METRICS` — per-run accumulators (extremes, sums, counters).
+* :data:`TRACE` — one trace row: instantaneous kinematics and, for the electrical and aerodynamic
+  quantities, the mean over the trace interval (and the interval's peak where a peak matters).
+* :data:`SEGMENT` — per-leg extremes of effort and thrust (Tables 13 and 14).
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass
+
+import numpy as np
+
+
+class ExitStatus(enum.IntEnum):
+    """Why an episode ended (the one definition; the compiled step returns these values)."""
+
+    RUNNING = 0
+    COMPLETED = 1
+    TIMEOUT = 2
+    CRASH_GROUND = 3
+    CRASH_POLE = 4
+    CRASH_TILT = 5
+    CRASH_RATE = 6
+    NUMERICAL = 7
+    BATTERY_DEPLETED = 8
+
+
+class Mode(enum.IntEnum):
+    """Command modes of the compiled cascade: what the 4 command values mean."""
+
+    THROTTLE = 0  # [u1..u4] throttles in [0, 1], open loop
+    RATE = 1      # [p, q, r (rad/s), collective thrust (N)]        ("acro")
+    ATTITUDE = 2  # [roll, pitch, yaw (rad), collective thrust (N)]  ("angle")
+    VELOCITY = 3  # [vx, vy (m/s, W), z (m), yaw (rad)]
+    POSITION = 4  # [x, y, z (m, W), yaw (rad)]
+    PILOT = 5     # the FPV pilot flies the track
+
+
+@dataclass(frozen=True)
+class Field:
+    """One field of a record: ``name``, ``shape`` (() for a scalar), ``unit``, one line of ``doc``."""
+
+    name: str
+    shape: tuple[int, ...]
+    unit: str
+    doc: str
+    kind: str = "f8"
+
+
+@dataclass(frozen=True)
+class Record:
+    """A declared record: its fields and the numpy dtype built from them."""
+
+    name: str
+    doc: str
+    fields: tuple[Field, ...]
+
+    @property
+    def dtype(self) -> np.dtype:
+        return np.dtype([(f.name, f.kind, f.shape) if f.shape else (f.name, f.kind) for f in self.fields])
+
+    def zeros(self, n: int = 1) -> np.ndarray:
+        """A zeroed array of ``n`` records (the compiled step takes ``n = 1`` arrays and uses element 0)."""
+        return np.zeros(n, dtype=self.dtype)
+
+    def field(self, name: str) -> Field:
+        for f in self.fields:
+            if f.name == name:
+                return f
+        raise KeyError(name)
+
+    def doc_table(self) -> str:
+        """Markdown table of the fields (for docs and ``--help`` texts)."""
+        rows = [f"| `{f.name}` | {f.shape or ''} | {f.unit} | {f.doc} |" for f in self.fields]
+        return "\n".join([f"**{self.name}** — {self.doc}", "", "| field | shape | unit | doc |", "|---|---|---|---|",
+                          *rows])
+
+
+def _r(name: str, doc: str, *fields: tuple) -> Record:
+    return Record(name, doc, tuple(Field(*f) for f in fields))
+
+
+M4 = (4,)
+V3 = (3,)
+
+PARAMS = _r(
+    "params", "constants of a run, written by the Simulator",
+    ("dt", (), "s", "physics step"),
+    ("mass", (), "kg", "total mass as MuJoCo compiled it"),
+    ("com_B", V3, "m", "centre of mass in the frame body's axes (the x–y loops act on it)"),
+    ("rotor_B", (4, 3), "m", "rotor hub positions relative to the frame origin"),
+    ("spin", M4, "–", "spin sign per motor, +1 counter-clockwise seen from above"),
+    ("frame_body", (), "–", "MuJoCo body id of the frame", "i8"),
+    ("rotor_body", (), "–", "MuJoCo body id of rotor1 (rotor2..4 follow)", "i8"),
+    # motor, ESC, battery
+    ("k_e", (), "V·s/rad", "motor back-EMF constant (= K_t)"),
+    ("r_motor", (), "Ω", "motor effective resistance"),
+    ("l_motor", (), "H", "motor inductance"),
+    ("i_no_load", (), "A", "motor no-load current"),
+    ("idle_duty", (), "–", "ESC duty at zero throttle"),
+    ("i_limit", (), "A", "ESC current limit per motor (step mean)"),
+    ("cells", (), "–", "cells in series", "i8"),
+    ("capacity", (), "C", "pack capacity"),
+    ("r_int", (), "Ω", "pack internal resistance"),
+    ("cutoff_cell_v", (), "V", "loaded cell voltage below which the pack counts as flat"),
+    ("cutoff_hold", (), "s", "time under the cut-off that ends a run"),
+    # propeller and air
+    ("k_t", (), "N/(rad/s)²", "static thrust coefficient"),
+    ("k_q", (), "N·m/(rad/s)²", "static drag-torque coefficient"),
+    ("bem_slope", (), "N/((rad/s)·(m/s))", "blade-element thrust loss per unit inflow a2"),
+    ("rho", (), "kg/m³", "air density"),
+    ("disc_area", (), "m²", "propeller disc area"),
+    ("v_hover_inflow", (), "m/s", "hover induced velocity at m g / 4 (vortex-ring flag scale)"),
+    ("cda_B", V3, "m²", "body drag areas along x_B, y_B, z_B"),
+    # controller
+    ("n_rate", (), "steps", "physics steps per rate-loop tick", "i8"),
+    ("n_att", (), "steps", "physics steps per attitude-loop tick", "i8"),
+    ("n_pos", (), "steps", "physics steps per position/velocity/pilot tick", "i8"),
+    ("n_alt", (), "steps", "physics steps per altitude-loop tick", "i8"),
+    ("max_tilt", (), "rad", "tilt limit of the acceleration → attitude map (CascadeGains.max_tilt)"),
+    ("velocity_gain", (), "1/s", "velocity-tracking gain of the velocity and pilot modes"),
+    # run
+    ("trace_every", (), "steps", "physics steps per trace row (0: no trace)", "i8"),
+    ("timeout_steps", (), "steps", "steps after which a run ends with TIMEOUT (inf: never)"),
+    ("passes", (), "–", "waypoint passes that complete a pilot run (laps × waypoints + 1)", "i8"),
+    ("check_exit", (), "–", "1: evaluate crash, completion and timeout each step", "i8"),
+    # crash limits (values: racemj.sim.limits.CRASH_LIMITS)
+    ("tilt_crash", (), "rad", "tilt beyond which the run ends with CRASH_TILT"),
+    ("rate_crash", (), "rad/s", "body-rate norm beyond which the run ends with CRASH_RATE"),
+    ("ground_z", (), "m", "frame-origin height below which the run ends with CRASH_GROUND"),
+    ("speed_limit", (), "m/s", "speed beyond which the run ends with NUMERICAL (blow-up)"),
+    ("drone_radius", (), "m", "horizontal radius of the drone for pole strikes"),
+)
+
+STATE = _r(
+    "state", "what the compiled step carries from one call to the next",
+    ("step", (), "–", "physics steps since reset", "i8"),
+    ("status", (), "–", "ExitStatus of the run", "i8"),
+    ("mode", (), "–", "command mode (Mode)", "i8"),
+    # battery and motors
+    ("soc", (), "–", "battery state of charge, 1 full"),
+    ("vbatt", (), "V", "pack terminal voltage, step mean of the last step"),
+    ("ibatt", (), "A", "pack current, step mean of the last step"),
+    ("current", M4, "A", "motor currents at the end of the last step"),
+    ("current_mean", M4, "A", "motor currents, step mean of the last step"),
+    ("vmotor", M4, "V", "motor terminal voltages of the last step"),
+    ("esc_limited", M4, "–", "1 where the ESC limited the motor current in the last step"),
+    ("torque", M4, "N·m", "motor shaft torques of the last step"),
+    ("thrust", M4, "N", "rotor thrusts of the last step"),
+    ("in_vortex_ring", M4, "–", "1 where the rotor was in the vortex-ring region in the last step"),
+    ("cutoff_time", (), "s", "time the loaded cell voltage has stayed under the cut-off"),
+    # controller
+    ("throttle", M4, "–", "ESC commands"),
+    ("thrust_cmd", M4, "N", "thrust commands from the mixer"),
+    ("att_ref", V3, "rad", "roll, pitch, yaw references"),
+    ("rate_ref", V3, "rad/s", "p, q, r references"),
+    ("wrench", M4, "N, N·m", "the mixer's input: collective thrust and body torques"),
+    ("acc_des", V3, "m/s²", "desired acceleration in W"),
+    ("saturated", (), "–", "1 while the mixer saturates"),
+    # pilot
+    ("vel_cmd", (2,), "m/s", "horizontal velocity command in W (velocity and pilot modes)"),
+    ("z_ref", (), "m", "altitude reference"),
+    ("yaw_ref", (), "rad", "heading reference"),
+    ("target", (), "–", "pilot's target waypoint index", "i8"),
+    ("passed", (), "–", "waypoint passes so far", "i8"),
+    ("prev_pos", V3, "m", "position at the previous pilot tick"),
+    # trace interval accumulators (emptied at each trace row)
+    ("acc_n", (), "steps", "steps accumulated since the last trace row"),
+    ("acc_current", M4, "A·step", "Σ step-mean motor currents"),
+    ("acc_current_peak", M4, "A", "peak step-mean motor current in the interval"),
+    ("acc_vmotor", M4, "V·step", "Σ motor voltages"),
+    ("acc_thrust", M4, "N·step", "Σ rotor thrusts"),
+    ("acc_vbatt", (), "V·step", "Σ pack voltage"),
+    ("acc_ibatt", (), "A·step", "Σ pack current"),
+    ("acc_ibatt_peak", (), "A", "peak pack current in the interval"),
+    ("acc_power", (), "W·step", "Σ pack power"),
+    ("trace_rows", (), "–", "rows written into the trace buffer since it was last emptied", "i8"),
+)
+
+METRICS = _r(
+    "metrics", "per-run accumulators",
+    ("charge", (), "C", "charge drawn from the pack"),
+    ("energy", (), "J", "energy drawn at the pack terminals"),
+    ("max_speed", (), "m/s", "top speed"),
+    ("speed_sum", (), "m/s·step", "Σ speed, for the mean"),
+    ("max_tilt", (), "rad", "largest tilt"),
+    ("max_rate", (), "rad/s", "largest body-rate norm"),
+    ("min_vbatt", (), "V", "lowest pack voltage"),
+    ("peak_current", M4, "A", "highest step-mean current per motor"),
+    ("peak_ibatt", (), "A", "highest pack current"),
+    ("sat_steps", (), "steps", "steps with the mixer saturated"),
+    ("limit_steps", M4, "steps", "steps with the ESC current limit active, per motor"),
+    ("vrs_steps", (), "rotor-steps", "rotor-steps in the vortex-ring region"),
+    ("misses", (), "–", "gate planes crossed outside the opening"),
+)
+
+TRACE = _r(
+    "trace", "one trace row (means over the trace interval for electrical and thrust quantities)",
+    ("t", (), "s", "time of the row (start of the interval it closes is t − interval)"),
+    ("x", (), "m", "frame origin x in W"), ("y", (), "m", "frame origin y in W"), ("z", (), "m", "frame origin z in W"),
+    ("vx", (), "m/s", "velocity x in W"), ("vy", (), "m/s", "velocity y in W"), ("vz", (), "m/s", "velocity z in W"),
+    ("qw", (), "–", "attitude quaternion w"), ("qx", (), "–", "quaternion x"), ("qy", (), "–", "quaternion y"),
+    ("qz", (), "–", "quaternion z"),
+    ("roll", (), "rad", "ZYX roll"), ("pitch", (), "rad", "ZYX pitch"), ("yaw", (), "rad", "ZYX yaw"),
+    ("p", (), "rad/s", "body rate x"), ("q", (), "rad/s", "body rate y"), ("r", (), "rad/s", "body rate z"),
+    ("roll_ref", (), "rad", "roll reference"), ("pitch_ref", (), "rad", "pitch reference"),
+    ("yaw_ref", (), "rad", "yaw reference"),
+    ("p_ref", (), "rad/s", "rate reference x"), ("q_ref", (), "rad/s", "rate reference y"),
+    ("r_ref", (), "rad/s", "rate reference z"),
+    ("thrust", M4, "N", "rotor thrust, interval mean"),
+    ("thrust_cmd", M4, "N", "mixer thrust command, at the row"),
+    ("throttle", M4, "–", "ESC command, at the row"),
+    ("voltage", M4, "V", "motor voltage, interval mean"),
+    ("current", M4, "A", "motor current, interval mean"),
+    ("current_peak", M4, "A", "motor current, interval peak (of 1 ms step means)"),
+    ("omega", M4, "rad/s", "rotor speed, at the row"),
+    ("vbatt", (), "V", "pack voltage, interval mean"),
+    ("ibatt", (), "A", "pack current, interval mean"),
+    ("ibatt_peak", (), "A", "pack current, interval peak"),
+    ("power", (), "W", "pack power, interval mean"),
+    ("target", (), "–", "pilot's target waypoint index"),
+    ("speed", (), "m/s", "speed"),
+    ("speed_cmd", (), "m/s", "pilot's speed command"),
+    ("collective", (), "N", "collective thrust command"),
+    ("saturated", (), "–", "1 while the mixer saturates"),
+)
+
+SEGMENT = _r(
+    "segment", "per leg (row = leg ending at that waypoint): extremes of effort and thrust deviation",
+    ("effort_min", (), "V", "min over motors of commanded motor voltage − hover voltage"),
+    ("effort_max", (), "V", "max over motors of commanded motor voltage − hover voltage"),
+    ("thrust_dev_max", M4, "N", "max of thrust − hover thrust per motor"),
+    ("thrust_dev_min", M4, "N", "min of thrust − hover thrust per motor"),
+)
+
+
+def flat_columns(record: Record) -> tuple[str, ...]:
+    """Scalar column names of a record whose fields are float64: ``thrust`` (4,) → ``thrust1..thrust4``."""
+    out: list[str] = []
+    for f in record.fields:
+        if f.shape:
+            out += [f"{f.name}{j + 1}" for j in range(int(np.prod(f.shape)))]
+        else:
+            out.append(f.name)
+    return tuple(out)
+
+
+TRACE_COLUMNS = flat_columns(TRACE)
+"""Trace columns as written to ``trace.parquet`` and read by plots, rerun and render (motors 1-based)."""
+T_COL = {name: i for i, name in enumerate(TRACE_COLUMNS)}
+"""Column index of each name in :func:`trace_matrix`."""
+
+
+def trace_matrix(rows: np.ndarray) -> np.ndarray:
+    """The trace records as a float64 matrix (rows, len(TRACE_COLUMNS)), a view, columns :data:`TRACE_COLUMNS`."""
+    return rows.view(np.float64).reshape(len(rows), len(TRACE_COLUMNS))
