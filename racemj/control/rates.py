@@ -1,0 +1,444 @@
+"""Betaflight's rates, mixer table, airmode, digital idle and TPA, for flying from sticks ("acro").
+
+Everything here is written from Betaflight's source (``betaflight/betaflight``, ``src/main``), the
+formulas quoted in ``reference/racing-limits.md``; the code is ours:
+
+* actual rates — ``fc/rc.c`` (``applyActualRates``, setpoint limit 1998 °/s);
+* the QuadX mixer table, airmode and the motor endpoints — ``flight/mixer.c``, ``flight/mixer_init.c``
+  (``applyMixerAdjustment`` of the default *legacy* ``mixer_type``, ``applyMixToMotors``);
+* digital idle — ``pg/motor.c`` (``digitalIdleOffsetValue`` 550 = 5.5 %);
+* TPA — ``flight/pid.c`` (``pidUpdateTpaFactor``, ``tpa_mode`` D: only the D term is attenuated);
+* defaults — ``fc/controlrate_profile.c`` (actual, 7/67/0 on every axis, tpa 65 % from 1350 µs).
+
+Sign mapping (stated once; every function here follows it)
+----------------------------------------------------------
+Betaflight's *pilot* axes, as its sticks and its QuadX mixer table read them:
+
+====== ========================================== ================================
+axis   positive Betaflight (stick / table column) our body frame FLU (:mod:`racemj.conventions`)
+====== ========================================== ================================
+roll   stick right: right side goes down          +x_B (forward): right side down, same sign
+pitch  stick forward: nose goes down              +y_B (left): nose down, same sign
+yaw    stick right: nose goes right (CW from above) +z_B (up): nose left (CCW), **opposite sign**
+====== ========================================== ================================
+
+so ``(p, q, r)_B = BF_AXIS_SIGN_B · (roll, pitch, yaw)_Betaflight`` with
+:data:`BF_AXIS_SIGN_B` = ``(+1, +1, −1)``. This is read off the mixer table itself (props in,
+motors 1 and 4 clockwise): a positive roll column raises the left motors 3, 4 (right side down);
+a positive pitch column raises the rear motors 1, 3 (nose down); a positive yaw column raises
+the counter-clockwise motors 2, 3, whose drag reaction turns the frame clockwise (nose right).
+Inside Betaflight the yaw stick (``fc/rc.c``: ``rcCommand[YAW]`` is negated unless
+``yaw_control_reversed``) and the yaw column (``flight/mixer.c``: the yaw PID sum is negated unless
+``yaw_motors_reversed``) are both flipped, so Betaflight's *internal* yaw rate is +z up, as ours;
+the two flips cancel and the pilot-axis statement above is the whole story.
+
+Normalised units: sticks roll/pitch/yaw in [−1, 1] (1000–2000 µs ↦ −1…1 about 1500 µs), throttle
+in [0, 1] (1000–2000 µs ↦ 0…1); motor mix and outputs in Betaflight's normalised motor range
+(1 = from idle to full). Rates in the YAML and :class:`RatesProfile` are Betaflight's own integers.
+
+Compiled-loop layout: :meth:`RatesProfile.as_array` packs the profile into a float64 row of length
+:data:`RATES_SIZE` (indices ``R_CENTER_DPS ...``), read by :func:`stick_setpoints_into` and
+:func:`betaflight_mix`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields
+from pathlib import Path
+from typing import Any
+
+import numba
+import numpy as np
+
+from ..conventions import DEG
+from ..errors import config_error
+from ..yamlio import check_keys, load_yaml
+
+SETPOINT_RATE_LIMIT_DPS = 1998.0
+"""Betaflight's hard setpoint limit (``fc/rc.c``, ``CONTROL_RATE_CONFIG_RATE_LIMIT_MAX``), °/s."""
+
+BF_AXIS_SIGN_B = np.array([1.0, 1.0, -1.0])
+"""Betaflight pilot axes (roll, pitch, yaw) → our body rates/torques (x_B, y_B, z_B): multiply."""
+
+BF_QUADX_MIXER = np.array([
+    # throttle, roll, pitch, yaw   (Betaflight's own signs, flight/mixer_init.c mixerQuadX)
+    [1.0, -1.0, 1.0, -1.0],   # motor 1 rear-right
+    [1.0, -1.0, -1.0, 1.0],   # motor 2 front-right
+    [1.0, 1.0, 1.0, 1.0],     # motor 3 rear-left
+    [1.0, 1.0, -1.0, -1.0],   # motor 4 front-left
+])
+"""Betaflight's QuadX mixer table, rows motors 1..4, columns (throttle, roll, pitch, yaw)."""
+
+DEFAULT_RATES_FILE = Path(__file__).with_name("default_rates.yaml")
+"""The shipped rates profile: Betaflight 4.x defaults (actual 7/67/0)."""
+
+# Packed profile row indices (as_array).
+R_CENTER_DPS = 0   # 3 entries: centre sensitivity C, roll/pitch/yaw, °/s
+R_MAX_DPS = 3      # 3 entries: max rate M, °/s
+R_EXPO = 6         # 3 entries: expo e, fraction
+R_LIMIT_DPS = 9    # 3 entries: per-axis setpoint limit, °/s
+R_AIRMODE = 12     # 1.0 airmode on, 0.0 off
+R_IDLE = 13        # digital idle, fraction of the motor range
+R_TPA_RATE = 14    # TPA rate, %
+R_TPA_BREAKPOINT = 15  # TPA breakpoint, µs
+R_TPA_PD = 16      # 1.0 TPA attenuates P and D, 0.0 only D
+RATES_SIZE = 17
+
+_AXES = ("roll", "pitch", "yaw")
+TPA_MODES = ("D", "PD")
+
+# Betaflight CLI ranges (settings.c; actual rates clipped by validateAndFixRatesSettings).
+_INT_RANGES = {
+    "rc_rate": (1, 200),
+    "srate": (0, 200),
+    "expo": (0, 100),
+    "rate_limit": (200, 1998),
+    "dshot_idle_value": (0, 2000),
+    "tpa_rate": (0, 100),
+    "tpa_breakpoint": (750, 2250),
+}
+
+
+# ------------------------------------------------------------------------------------------ rates
+
+
+@numba.njit(cache=True)
+def betaflight_actual(stick: float, center_dps: float, max_dps: float, expo: float) -> float:
+    """Betaflight "actual" rates: stick deflection → rate setpoint, °/s (``fc/rc.c`` applyActualRates).
+
+    ``rate(x) = x·C + max(0, M − C)·|x|·(x⁵·e + x·(1 − e))``, then limited to ±1998 °/s.
+    ``rate'(0) = C``, ``rate(±1) = ±max(M, C)``, ``rate(−x) = −rate(x)``.
+
+    Args:
+        stick: deflection x in [−1, 1] (values outside are clamped, as Betaflight's rcCommand is).
+        center_dps: centre sensitivity C = ``rc_rate``·10, °/s.
+        max_dps: max rate M = ``srate``·10, °/s.
+        expo: e = ``expo``/100, in [0, 1].
+    """
+    x = min(max(stick, -1.0), 1.0)
+    ax = abs(x)
+    x5 = x * x * x * x * x
+    rate = x * center_dps + max(0.0, max_dps - center_dps) * ax * (x5 * expo + x * (1.0 - expo))
+    return min(max(rate, -SETPOINT_RATE_LIMIT_DPS), SETPOINT_RATE_LIMIT_DPS)
+
+
+def betaflight_actual_array(stick, center_dps, max_dps, expo) -> np.ndarray:
+    """:func:`betaflight_actual` on numpy arrays (broadcast), °/s."""
+    x = np.clip(np.asarray(stick, dtype=float), -1.0, 1.0)
+    c = np.asarray(center_dps, dtype=float)
+    rate = x * c + np.maximum(0.0, np.asarray(max_dps, dtype=float) - c) * np.abs(x) * (
+        x**5 * expo + x * (1.0 - np.asarray(expo, dtype=float)))
+    return np.clip(rate, -SETPOINT_RATE_LIMIT_DPS, SETPOINT_RATE_LIMIT_DPS)
+
+
+# ---------------------------------------------------------------------------------------- profile
+
+
+@dataclass(frozen=True)
+class RatesProfile:
+    """A Betaflight rates profile with Betaflight's CLI names and units (integers, as it stores them).
+
+    Args:
+        rates_type: only ``"actual"`` (Betaflight's default since 4.3).
+        roll_rc_rate, pitch_rc_rate, yaw_rc_rate: centre sensitivity / 10 (7 → 70 °/s), 1–200.
+        roll_srate, pitch_srate, yaw_srate: max rate / 10 (67 → 670 °/s), 0–200.
+        roll_expo, pitch_expo, yaw_expo: expo × 100, 0–100.
+        roll_rate_limit, pitch_rate_limit, yaw_rate_limit: setpoint limit, °/s, 200–1998.
+        airmode: Betaflight airmode (full roll/pitch/yaw authority at any throttle).
+        dshot_idle_value: digital idle, 0.01 % of the motor range (550 → 5.5 %), 0–2000.
+        tpa_mode: ``"D"`` (attenuate only the D term, Betaflight's default) or ``"PD"``.
+        tpa_rate: attenuation at full throttle, %, 0–100.
+        tpa_breakpoint: throttle where attenuation starts, µs (1000–2000 stick), 750–2250.
+    """
+
+    rates_type: str = "actual"
+    roll_rc_rate: int = 7
+    pitch_rc_rate: int = 7
+    yaw_rc_rate: int = 7
+    roll_srate: int = 67
+    pitch_srate: int = 67
+    yaw_srate: int = 67
+    roll_expo: int = 0
+    pitch_expo: int = 0
+    yaw_expo: int = 0
+    roll_rate_limit: int = 1998
+    pitch_rate_limit: int = 1998
+    yaw_rate_limit: int = 1998
+    airmode: bool = True
+    dshot_idle_value: int = 550
+    tpa_mode: str = "D"
+    tpa_rate: int = 65
+    tpa_breakpoint: int = 1350
+
+    @property
+    def center_dps(self) -> np.ndarray:
+        """Centre sensitivity C per Betaflight axis (roll, pitch, yaw), °/s, shape (3,)."""
+        return 10.0 * np.array([self.roll_rc_rate, self.pitch_rc_rate, self.yaw_rc_rate], dtype=float)
+
+    @property
+    def max_dps(self) -> np.ndarray:
+        """Max rate M per Betaflight axis, °/s, shape (3,)."""
+        return 10.0 * np.array([self.roll_srate, self.pitch_srate, self.yaw_srate], dtype=float)
+
+    @property
+    def expo(self) -> np.ndarray:
+        """Expo e per Betaflight axis, fraction in [0, 1], shape (3,)."""
+        return np.array([self.roll_expo, self.pitch_expo, self.yaw_expo], dtype=float) / 100.0
+
+    @property
+    def rate_limit_dps(self) -> np.ndarray:
+        """Setpoint limit per Betaflight axis, °/s, shape (3,)."""
+        return np.array([self.roll_rate_limit, self.pitch_rate_limit, self.yaw_rate_limit], dtype=float)
+
+    @property
+    def idle_fraction(self) -> float:
+        """Digital idle as a fraction of the motor range (``dshot_idle_value`` / 10000)."""
+        return self.dshot_idle_value / 10000.0
+
+    def as_array(self) -> np.ndarray:
+        """The profile packed for compiled code, float64 (:data:`RATES_SIZE`,), indices ``R_*``."""
+        row = np.zeros(RATES_SIZE)
+        row[R_CENTER_DPS:R_CENTER_DPS + 3] = self.center_dps
+        row[R_MAX_DPS:R_MAX_DPS + 3] = self.max_dps
+        row[R_EXPO:R_EXPO + 3] = self.expo
+        row[R_LIMIT_DPS:R_LIMIT_DPS + 3] = self.rate_limit_dps
+        row[R_AIRMODE] = 1.0 if self.airmode else 0.0
+        row[R_IDLE] = self.idle_fraction
+        row[R_TPA_RATE] = self.tpa_rate
+        row[R_TPA_BREAKPOINT] = self.tpa_breakpoint
+        row[R_TPA_PD] = 1.0 if self.tpa_mode == "PD" else 0.0
+        return row
+
+
+_PROFILE_KEYS = tuple(f.name for f in fields(RatesProfile))
+
+
+def _int_key(key: str) -> tuple[int, int] | None:
+    for suffix in ("rc_rate", "srate", "expo", "rate_limit"):
+        if key.endswith("_" + suffix):
+            return _INT_RANGES[suffix]
+    return _INT_RANGES.get(key)
+
+
+def rates_from_dict(data: dict, source: Any = None) -> RatesProfile:
+    """A :class:`RatesProfile` from a mapping with Betaflight CLI keys; missing keys keep the defaults.
+
+    Unknown keys, wrong types and out-of-range values raise :class:`racemj.errors.RacemjError`
+    naming ``source``, the key, the value and what is allowed.
+    """
+    if not isinstance(data, dict):
+        raise config_error(source, "rates", data, "a mapping of Betaflight rates keys")
+    check_keys(data, _PROFILE_KEYS, source)
+    values: dict[str, Any] = {}
+    for key, value in data.items():
+        if key == "rates_type":
+            if not isinstance(value, str) or value.lower() != "actual":
+                raise config_error(source, key, value, "actual (the only rates type racemj implements)")
+            value = "actual"
+        elif key == "tpa_mode":
+            if not isinstance(value, str) or value.upper() not in TPA_MODES:
+                raise config_error(source, key, value, "D or PD")
+            value = value.upper()
+        elif key == "airmode":
+            if not isinstance(value, bool):
+                raise config_error(source, key, value, "true or false")
+        else:
+            lo, hi = _int_key(key)
+            if isinstance(value, bool) or not isinstance(value, int):
+                raise config_error(source, key, value, f"an integer {lo}..{hi} (Betaflight CLI units)")
+            if not lo <= value <= hi:
+                raise config_error(source, key, value, f"an integer {lo}..{hi} (Betaflight CLI units)")
+        values[key] = value
+    return RatesProfile(**values)
+
+
+def rates_to_dict(profile: RatesProfile) -> dict:
+    """The profile as a plain mapping with Betaflight CLI keys (inverse of :func:`rates_from_dict`)."""
+    return asdict(profile)
+
+
+def load_rates(path: str | Path) -> RatesProfile:
+    """Load a rates profile YAML (Betaflight CLI keys, see :class:`RatesProfile`), strictly."""
+    return rates_from_dict(load_yaml(path), source=str(path))
+
+
+def default_rates() -> RatesProfile:
+    """The shipped profile, :data:`DEFAULT_RATES_FILE`."""
+    return load_rates(DEFAULT_RATES_FILE)
+
+
+# ----------------------------------------------------------------------------------- stick → rates
+
+
+@numba.njit(cache=True)
+def stick_setpoints_into(params: np.ndarray, stick: np.ndarray, out: np.ndarray) -> None:
+    """Body-rate setpoints (p, q, r) in our FLU body frame, rad/s, from one stick sample (compiled).
+
+    Args:
+        params: packed profile, :meth:`RatesProfile.as_array`, shape (RATES_SIZE,).
+        stick: (throttle, roll, pitch, yaw) normalised (see module docstring), shape (4,).
+        out: (p, q, r), rad/s, shape (3,), written in place. Sign mapping: :data:`BF_AXIS_SIGN_B`.
+    """
+    for a in range(3):
+        rate = betaflight_actual(stick[a + 1], params[R_CENTER_DPS + a], params[R_MAX_DPS + a], params[R_EXPO + a])
+        lim = params[R_LIMIT_DPS + a]
+        rate = min(max(rate, -lim), lim)
+        out[a] = BF_AXIS_SIGN_B[a] * rate * (math.pi / 180.0)
+
+
+def stick_setpoints(sticks, profile: RatesProfile) -> np.ndarray:
+    """Body-rate setpoints (p, q, r) in our FLU body frame, rad/s.
+
+    Args:
+        sticks: (throttle, roll, pitch, yaw) normalised, shape (4,) or (n, 4); throttle is ignored.
+        profile: the rates profile.
+
+    Returns:
+        shape (3,) or (n, 3): ``BF_AXIS_SIGN_B · betaflight_actual(stick)`` limited per axis, rad/s.
+    """
+    s = np.asarray(sticks, dtype=float)
+    if s.shape[-1] != 4:
+        raise config_error(None, "sticks", s.shape, "shape (4,) or (n, 4): throttle, roll, pitch, yaw")
+    rate = betaflight_actual_array(s[..., 1:], profile.center_dps, profile.max_dps, profile.expo)
+    lim = profile.rate_limit_dps
+    return BF_AXIS_SIGN_B * np.clip(rate, -lim, lim) * DEG
+
+
+# ------------------------------------------------------------------------------------------ mixer
+
+
+def betaflight_mixer_body(props_out: bool = False) -> np.ndarray:
+    """Betaflight's QuadX table mapped to our axes, shape (4, 4).
+
+    Rows motors 1..4; columns (throttle, +x_B roll, +y_B pitch, +z_B yaw): the normalised change of
+    each motor for a unit command about our body axes, ``BF_QUADX_MIXER[:, 1:] · BF_AXIS_SIGN_B``.
+    ``props_out`` reverses every rotor, so the yaw column flips (Betaflight ``yaw_motors_reversed``).
+    """
+    m = BF_QUADX_MIXER.copy()
+    m[:, 1:] *= BF_AXIS_SIGN_B
+    if props_out:
+        m[:, 3] *= -1.0
+    return m
+
+
+@numba.njit(cache=True)
+def apply_airmode(motor_mix: np.ndarray, throttle: float, airmode: bool, out: np.ndarray) -> float:
+    """Betaflight's mix adjustment (legacy ``mixer_type``): normalised motor outputs in [0, 1].
+
+    From ``flight/mixer.c`` (``mixTable``, ``applyMixerAdjustment``, ``applyMixToMotors``), with
+    ``mix_max = max(0, max_i mix_i)``, ``mix_min = min(0, min_i mix_i)``, range ``R = mix_max − mix_min``:
+
+    1. authority ``a = 1`` with airmode; without it ``a = 0.5 + throttle`` below half throttle
+       (half authority at zero throttle), 1 above;
+    2. ``n = a / R`` if ``R > 1`` else ``a``; every ``mix_i ← n·mix_i`` (the mix keeps its shape);
+    3. throttle ``← clamp(throttle, −n·mix_min, 1 − n·mix_max)``: shifted up at low throttle and down at
+       high throttle so no motor leaves [0, 1] (this is what gives full authority at zero throttle);
+    4. ``out_i = clamp(n·mix_i + throttle, 0, 1)`` (the clamp only catches rounding).
+
+    Betaflight ≤ 4.2 instead clipped the mix at low throttle without airmode; since 4.3 the
+    throttle shift applies always and airmode off only scales the authority down (step 1).
+
+    Args:
+        motor_mix: roll/pitch/yaw mix per motor, normalised (1 = the whole motor range), shape (4,).
+        throttle: collective throttle in [0, 1].
+        airmode: Betaflight airmode.
+        out: normalised motor outputs, shape (4,), written in place (may be ``motor_mix`` itself).
+
+    Returns:
+        the throttle after the shift, in [0, 1].
+    """
+    thr = min(max(throttle, 0.0), 1.0)
+    mix_max = 0.0
+    mix_min = 0.0
+    for i in range(motor_mix.size):
+        mix_max = max(mix_max, motor_mix[i])
+        mix_min = min(mix_min, motor_mix[i])
+    mix_range = mix_max - mix_min
+    authority = 1.0
+    if not airmode and thr < 0.5:
+        authority = 0.5 + thr
+    n = authority / mix_range if mix_range > 1.0 else authority
+    lo = -n * mix_min
+    hi = 1.0 - n * mix_max
+    if thr < lo:
+        thr = lo
+    elif thr > hi:
+        thr = hi
+    for i in range(motor_mix.size):
+        out[i] = min(max(n * motor_mix[i] + thr, 0.0), 1.0)
+    return thr
+
+
+@numba.njit(cache=True)
+def digital_idle(output: float, idle: float) -> float:
+    """Motor command with the digital-idle floor: ``idle + (1 − idle)·output`` (``flight/mixer.c``).
+
+    Args:
+        output: normalised motor output in [0, 1] (after :func:`apply_airmode`).
+        idle: idle fraction of the motor range (``dshot_idle_value``/10000, 0.055 by default).
+
+    Returns:
+        motor command as a fraction of full throttle, in [idle, 1].
+    """
+    return idle + (1.0 - idle) * output
+
+
+@numba.njit(cache=True)
+def betaflight_mix(mixer_B: np.ndarray, throttle: float, roll: float, pitch: float, yaw: float,
+                   params: np.ndarray, out: np.ndarray) -> float:
+    """Betaflight's whole motor path on our body axes: mix → airmode → digital idle (compiled, no allocation).
+
+    Args:
+        mixer_B: :func:`betaflight_mixer_body` (or any (4, 4) table on our axes), columns
+            (throttle, x_B, y_B, z_B).
+        throttle: collective throttle in [0, 1].
+        roll, pitch, yaw: PID sums about +x_B, +y_B, +z_B, normalised (1 = the whole motor range;
+            Betaflight's PID sum / 1000).
+        params: packed profile, :meth:`RatesProfile.as_array` (airmode and idle are read).
+        out: motor commands 1..4 as fractions of full throttle, in [idle, 1], shape (4,).
+
+    Returns:
+        the throttle after the airmode shift, in [0, 1].
+    """
+    for i in range(4):
+        out[i] = roll * mixer_B[i, 1] + pitch * mixer_B[i, 2] + yaw * mixer_B[i, 3]
+    thr = apply_airmode(out, throttle, params[R_AIRMODE] > 0.5, out)
+    idle = params[R_IDLE]
+    for i in range(4):
+        out[i] = digital_idle(out[i], idle)
+    return thr
+
+
+# -------------------------------------------------------------------------------------------- TPA
+
+
+@numba.njit(cache=True)
+def tpa_factor(throttle: float, rate_pct: float, breakpoint_us: float) -> float:
+    """Betaflight's throttle PID attenuation factor (``flight/pid.c`` pidUpdateTpaFactor), in [1 − rate, 1].
+
+    With ``b = (breakpoint_us − 1000)/1000`` and throttle t clamped to [0, 1]:
+    ``1`` for ``t ≤ b``, then linear to ``1 − rate_pct/100`` at full throttle::
+
+        factor = 1 − rate_pct/100 · max(0, t − b)/(1 − b)
+
+    In Betaflight's default ``tpa_mode`` D the factor multiplies only the D term (``PD``: P too).
+    A breakpoint at or above 2000 µs never attenuates.
+
+    Args:
+        throttle: collective throttle in [0, 1].
+        rate_pct: ``tpa_rate``, %, 0–100.
+        breakpoint_us: ``tpa_breakpoint``, µs of the 1000–2000 throttle stick.
+    """
+    t = min(max(throttle, 0.0), 1.0)
+    b = (breakpoint_us - 1000.0) / 1000.0
+    if t <= b or b >= 1.0:
+        return 1.0
+    return 1.0 - rate_pct / 100.0 * (t - b) / (1.0 - b)
+
+
+@numba.njit(cache=True)
+def tpa_pd_factors(throttle: float, params: np.ndarray) -> tuple:
+    """(P factor, D factor) of TPA for the packed profile: D always, P only in ``tpa_mode`` PD."""
+    f = tpa_factor(throttle, params[R_TPA_RATE], params[R_TPA_BREAKPOINT])
+    return (f if params[R_TPA_PD] > 0.5 else 1.0), f
