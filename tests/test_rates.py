@@ -1,0 +1,359 @@
+"""Tests for racemj.control.rates: Betaflight actual rates, profile YAML, mixer table, airmode, idle, TPA."""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+import pytest
+import yaml
+
+from racemj.control import allocation_matrix, mixer_matrix
+from racemj.control.rates import (BF_AXIS_SIGN_B, BF_QUADX_MIXER, DEFAULT_RATES_FILE, R_AIRMODE, RATES_SIZE,
+                                  RatesProfile, apply_airmode, betaflight_actual, betaflight_actual_array,
+                                  betaflight_mix, betaflight_mixer_body, default_rates, digital_idle, load_rates,
+                                  rates_from_dict, rates_to_dict, stick_setpoints, stick_setpoints_into, tpa_factor,
+                                  tpa_pd_factors)
+from racemj.conventions import DEG, spin_directions
+from racemj.errors import RacemjError
+
+
+# ------------------------------------------------------------------------------- independent refs
+
+
+def _ref_actual(x: float, rc_rate: int, srate: int, expo: int) -> float:
+    """racing-limits.md, written out: C = rc_rate·10, M = srate·10, e = expo/100, cap 1998 °/s."""
+    c = rc_rate * 10.0
+    m = srate * 10.0
+    e = expo / 100.0
+    rate = x * c + max(0.0, m - c) * abs(x) * (x ** 5 * e + x * (1.0 - e))
+    if rate > 1998.0:
+        rate = 1998.0
+    if rate < -1998.0:
+        rate = -1998.0
+    return rate
+
+
+PROFILES = [(7, 67, 0), (10, 100, 50), (20, 80, 100), (1, 0, 30), (30, 200, 70), (200, 200, 0), (50, 10, 20)]
+GRID = np.linspace(-1.0, 1.0, 2001)
+
+
+# ----------------------------------------------------------------------------------- actual rates
+
+
+@pytest.mark.parametrize("rc_rate, srate, expo", PROFILES)
+def test_actual_matches_formula(rc_rate, srate, expo):
+    c, m, e = rc_rate * 10.0, srate * 10.0, expo / 100.0
+    ref = np.array([_ref_actual(float(x), rc_rate, srate, expo) for x in GRID])
+    got = np.array([betaflight_actual(float(x), c, m, e) for x in GRID])
+    np.testing.assert_allclose(got, ref, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(betaflight_actual_array(GRID, c, m, e), ref, rtol=0, atol=1e-9)
+    # odd symmetry, exactly
+    neg = np.array([betaflight_actual(-float(x), c, m, e) for x in GRID])
+    np.testing.assert_array_equal(neg, -got)
+
+
+@pytest.mark.parametrize("rc_rate, srate, expo", PROFILES)
+def test_actual_endpoints_and_centre_slope(rc_rate, srate, expo):
+    c, m, e = rc_rate * 10.0, srate * 10.0, expo / 100.0
+    full = min(max(m, c), 1998.0)
+    assert betaflight_actual(1.0, c, m, e) == pytest.approx(full, abs=1e-9)
+    assert betaflight_actual(-1.0, c, m, e) == pytest.approx(-full, abs=1e-9)
+    h = 1e-6
+    slope = (betaflight_actual(h, c, m, e) - betaflight_actual(-h, c, m, e)) / (2 * h)
+    assert slope == pytest.approx(c, rel=1e-5)
+
+
+def test_actual_cap_1998():
+    # 200/200 on Betaflight's integer grid stays below the cap; push past it with raw numbers.
+    assert betaflight_actual(1.0, 100.0, 2500.0, 0.0) == 1998.0
+    assert betaflight_actual(-1.0, 100.0, 2500.0, 0.3) == -1998.0
+    x = GRID
+    r = betaflight_actual_array(x, 100.0, 2500.0, 0.0)
+    assert r.max() == 1998.0 and r.min() == -1998.0
+    raw = x * 100.0 + 2400.0 * np.abs(x) * x
+    inside = np.abs(raw) < 1998.0
+    np.testing.assert_allclose(r[inside], raw[inside], atol=1e-9)
+
+
+def test_actual_clamps_stick():
+    assert betaflight_actual(1.5, 70.0, 670.0, 0.0) == betaflight_actual(1.0, 70.0, 670.0, 0.0)
+    assert betaflight_actual(-3.0, 70.0, 670.0, 0.5) == betaflight_actual(-1.0, 70.0, 670.0, 0.5)
+
+
+def test_actual_is_compiled_and_callable_from_njit():
+    assert isinstance(betaflight_actual, numba.core.registry.CPUDispatcher)
+
+    @numba.njit
+    def f(x):
+        return betaflight_actual(x, 70.0, 670.0, 0.0)
+
+    assert f(0.5) == pytest.approx(_ref_actual(0.5, 7, 67, 0))
+
+
+# ---------------------------------------------------------------------------------------- profile
+
+
+def test_defaults_are_betaflight_4x():
+    p = default_rates()
+    assert p == RatesProfile()
+    assert (p.roll_rc_rate, p.roll_srate, p.roll_expo) == (7, 67, 0)
+    assert (p.pitch_rc_rate, p.pitch_srate, p.pitch_expo) == (7, 67, 0)
+    assert (p.yaw_rc_rate, p.yaw_srate, p.yaw_expo) == (7, 67, 0)
+    np.testing.assert_array_equal(p.center_dps, [70.0, 70.0, 70.0])
+    np.testing.assert_array_equal(p.max_dps, [670.0, 670.0, 670.0])
+    assert p.idle_fraction == pytest.approx(0.055)
+    assert (p.tpa_rate, p.tpa_breakpoint, p.tpa_mode) == (65, 1350, "D")
+    assert p.rates_type == "actual" and p.airmode is True
+    a = p.as_array()
+    assert a.shape == (RATES_SIZE,) and a.dtype == np.float64
+
+
+def test_profile_yaml_round_trip(tmp_path):
+    p = RatesProfile(roll_rc_rate=12, pitch_rc_rate=13, yaw_rc_rate=9, roll_srate=85, pitch_srate=80,
+                     yaw_srate=50, roll_expo=40, pitch_expo=35, yaw_expo=10, yaw_rate_limit=800, airmode=False,
+                     dshot_idle_value=700, tpa_mode="PD", tpa_rate=40, tpa_breakpoint=1500)
+    path = tmp_path / "rates.yaml"
+    path.write_text(yaml.safe_dump(rates_to_dict(p)))
+    assert load_rates(path) == p
+    # a partial file keeps the defaults
+    path.write_text("roll_srate: 90\n")
+    assert load_rates(path) == RatesProfile(roll_srate=90)
+
+
+BAD_PROFILES = [
+    ({"roll_rate": 7}, "roll_rate", "unknown key"),
+    ({"rates_type": "betaflight"}, "rates_type", "actual"),
+    ({"roll_rc_rate": 0}, "roll_rc_rate", "1..200"),
+    ({"pitch_srate": 201}, "pitch_srate", "0..200"),
+    ({"yaw_expo": 101}, "yaw_expo", "0..100"),
+    ({"roll_expo": 0.5}, "roll_expo", "integer"),
+    ({"roll_srate": "67"}, "roll_srate", "integer"),
+    ({"roll_srate": True}, "roll_srate", "integer"),
+    ({"airmode": "yes"}, "airmode", "true or false"),
+    ({"tpa_mode": "P"}, "tpa_mode", "D or PD"),
+    ({"tpa_rate": 120}, "tpa_rate", "0..100"),
+    ({"tpa_breakpoint": 500}, "tpa_breakpoint", "750..2250"),
+    ({"dshot_idle_value": -1}, "dshot_idle_value", "0..2000"),
+    ({"roll_rate_limit": 2500}, "roll_rate_limit", "200..1998"),
+]
+
+
+@pytest.mark.parametrize("data, key, allowed", BAD_PROFILES)
+def test_profile_bad_keys(tmp_path, data, key, allowed):
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(RacemjError) as err:
+        load_rates(path)
+    msg = str(err.value)
+    assert str(path) in msg and key in msg and allowed in msg and repr(data[key]) in msg
+
+
+def test_profile_not_a_mapping(tmp_path):
+    path = tmp_path / "list.yaml"
+    path.write_text("- 1\n- 2\n")
+    with pytest.raises(RacemjError, match="mapping"):
+        load_rates(path)
+    with pytest.raises(RacemjError, match="rates"):
+        rates_from_dict([1, 2], "x")
+
+
+def test_default_file_ships():
+    assert DEFAULT_RATES_FILE.is_file()
+
+
+# --------------------------------------------------------------------------------- stick setpoints
+
+
+def test_stick_setpoints_signs_and_units():
+    p = RatesProfile(roll_srate=80, pitch_srate=60, yaw_srate=40, roll_expo=20)
+    s = np.array([0.3, 1.0, 1.0, 1.0])   # full right roll, full forward pitch, full right yaw
+    w = stick_setpoints(s, p)
+    np.testing.assert_allclose(w, np.array([800.0, 600.0, -400.0]) * math.pi / 180.0, rtol=1e-12)
+    assert w[0] > 0   # right side down = +x_B
+    assert w[1] > 0   # nose down = +y_B (left)
+    assert w[2] < 0   # nose right = −z_B
+    # compiled single-sample version, and batch shape
+    out = np.empty(3)
+    rng = np.random.default_rng(1)
+    sticks = np.column_stack([rng.uniform(0, 1, 200), rng.uniform(-1, 1, (200, 3))])
+    batch = stick_setpoints(sticks, p)
+    assert batch.shape == (200, 3)
+    a = p.as_array()
+    for k in range(200):
+        stick_setpoints_into(a, sticks[k], out)
+        np.testing.assert_allclose(out, batch[k], rtol=0, atol=1e-12)
+        ref = [BF_AXIS_SIGN_B[i] * _ref_actual(sticks[k, i + 1], *[(7, 80, 20), (7, 60, 0), (7, 40, 0)][i]) * DEG
+               for i in range(3)]
+        np.testing.assert_allclose(out, ref, rtol=0, atol=1e-9 * DEG)
+
+
+def test_stick_setpoints_rate_limit():
+    p = RatesProfile(roll_srate=100, roll_rate_limit=500)
+    w = stick_setpoints([0.0, -1.0, 0.0, 0.0], p)
+    assert w[0] == pytest.approx(-500.0 * DEG)
+
+
+def test_stick_setpoints_bad_shape():
+    with pytest.raises(RacemjError, match="sticks"):
+        stick_setpoints([0.0, 1.0, 0.0], RatesProfile())
+
+
+# ------------------------------------------------------------------------------------------ mixer
+
+
+def _symmetric_x(props_out=False):
+    arm = 0.125
+    c = arm / math.sqrt(2.0)
+    # motor 1 rear-right, 2 front-right, 3 rear-left, 4 front-left (y left)
+    r_B = np.array([[-c, -c, 0.0], [c, -c, 0.0], [-c, c, 0.0], [c, c, 0.0]])
+    return mixer_matrix(allocation_matrix(r_B, spin_directions(props_out), 0.016))
+
+
+@pytest.mark.parametrize("axis", [0, 1, 2])
+def test_mixer_table_matches_our_allocation(axis):
+    """A unit Betaflight command on each axis, mapped to our axes, moves the motors as the table says."""
+    M = _symmetric_x()
+    tau_B = np.zeros(3)
+    tau_B[axis] = BF_AXIS_SIGN_B[axis]
+    dT = M[:, 1:] @ tau_B
+    np.testing.assert_allclose(dT / np.abs(dT).max(), BF_QUADX_MIXER[:, 1 + axis], atol=1e-12)
+    # and betaflight_mixer_body is the same pattern on our axes
+    body = betaflight_mixer_body()
+    col = M[:, 1 + axis]
+    np.testing.assert_allclose(col / np.abs(col).max(), body[:, 1 + axis], atol=1e-12)
+
+
+def test_mixer_props_out_flips_yaw():
+    M = _symmetric_x(props_out=True)
+    body = betaflight_mixer_body(props_out=True)
+    for axis in range(3):
+        col = M[:, 1 + axis]
+        np.testing.assert_allclose(col / np.abs(col).max(), body[:, 1 + axis], atol=1e-12)
+    np.testing.assert_array_equal(body[:, 3], -betaflight_mixer_body()[:, 3])
+    np.testing.assert_array_equal(body[:, :3], betaflight_mixer_body()[:, :3])
+
+
+def test_table_physics_by_hand():
+    """The sign mapping read off the table: roll raises left motors, pitch the rear, yaw the CCW ones."""
+    left = np.array([False, False, True, True])
+    rear = np.array([True, False, True, False])
+    ccw = spin_directions() > 0
+    np.testing.assert_array_equal(BF_QUADX_MIXER[:, 1] > 0, left)
+    np.testing.assert_array_equal(BF_QUADX_MIXER[:, 2] > 0, rear)
+    np.testing.assert_array_equal(BF_QUADX_MIXER[:, 3] > 0, ccw)
+
+
+# ---------------------------------------------------------------------------------------- airmode
+
+
+def _random_mixes(n, seed):
+    rng = np.random.default_rng(seed)
+    body = betaflight_mixer_body()
+    rpy = rng.uniform(-1.2, 1.2, (n, 3)) * rng.choice([0.05, 0.3, 1.0], (n, 1))
+    return rpy @ body[:, 1:].T, rng.uniform(0.0, 1.0, n)
+
+
+def test_airmode_keeps_shape_and_bounds():
+    mixes, throttles = _random_mixes(3000, 2)
+    out = np.empty(4)
+    for mix, thr in zip(mixes, throttles):
+        t_new = apply_airmode(mix, thr, True, out)
+        assert np.all(out >= 0.0) and np.all(out <= 1.0)
+        rng_in = max(0.0, mix.max()) - min(0.0, mix.min())
+        n = 1.0 / rng_in if rng_in > 1.0 else 1.0
+        # differences between motors are the mix differences, scaled only when the range exceeds 1
+        np.testing.assert_allclose(out - out[0], n * (mix - mix[0]), atol=1e-12)
+        np.testing.assert_allclose(out, n * mix + t_new, atol=1e-12)
+        if rng_in <= 1.0 and -mix.min() <= thr <= 1.0 - mix.max():
+            np.testing.assert_allclose(out, mix + thr, atol=1e-15)   # nothing saturates: plain mix
+            assert t_new == thr
+        if rng_in > 1.0:
+            assert out.max() - out.min() == pytest.approx(n * (mix.max() - mix.min()))
+
+
+def test_airmode_full_authority_at_zero_throttle():
+    body = betaflight_mixer_body()
+    mix = 0.4 * body[:, 1]          # roll right, ±0.4
+    out = np.empty(4)
+    t_new = apply_airmode(mix, 0.0, True, out)
+    assert t_new == pytest.approx(0.4)
+    np.testing.assert_allclose(out, mix + 0.4)
+    # without airmode at zero throttle: half authority (Betaflight >= 4.3 legacy mixer)
+    t_off = apply_airmode(mix, 0.0, False, out)
+    np.testing.assert_allclose(out, 0.5 * mix + 0.2)
+    assert t_off == pytest.approx(0.2)
+    # without airmode above half throttle: the same as airmode
+    out_on = np.empty(4)
+    apply_airmode(mix, 0.7, True, out_on)
+    apply_airmode(mix, 0.7, False, out)
+    np.testing.assert_array_equal(out, out_on)
+
+
+def test_airmode_off_bounds_random():
+    mixes, throttles = _random_mixes(2000, 3)
+    out = np.empty(4)
+    for mix, thr in zip(mixes, throttles):
+        apply_airmode(mix, thr, False, out)
+        assert np.all(out >= 0.0) and np.all(out <= 1.0)
+        a = 0.5 + thr if thr < 0.5 else 1.0
+        rng_in = max(0.0, mix.max()) - min(0.0, mix.min())
+        n = a / rng_in if rng_in > 1.0 else a
+        np.testing.assert_allclose(out - out[0], n * (mix - mix[0]), atol=1e-12)
+
+
+def test_betaflight_mix_with_idle():
+    p = RatesProfile(dshot_idle_value=550)
+    a = p.as_array()
+    body = betaflight_mixer_body()
+    out = np.empty(4)
+    norm = np.empty(4)
+    rng = np.random.default_rng(4)
+    for _ in range(500):
+        thr = rng.uniform(0, 1)
+        r, q, y = rng.uniform(-0.8, 0.8, 3)
+        t_mix = betaflight_mix(body, thr, r, q, y, a, out)
+        mix = body[:, 1:] @ np.array([r, q, y])
+        t_ref = apply_airmode(mix, thr, True, norm)
+        assert t_mix == t_ref
+        np.testing.assert_allclose(out, 0.055 + 0.945 * norm, atol=1e-15)
+        assert np.all(out >= 0.055 - 1e-15) and np.all(out <= 1.0 + 1e-15)
+    # airmode flag is read from the packed profile
+    a_off = RatesProfile(airmode=False).as_array()
+    assert a_off[R_AIRMODE] == 0.0
+    betaflight_mix(body, 0.0, 0.4, 0.0, 0.0, a_off, out)
+    apply_airmode(0.4 * body[:, 1], 0.0, False, norm)
+    np.testing.assert_allclose(out, 0.055 + 0.945 * norm)
+
+
+def test_digital_idle():
+    assert digital_idle(0.0, 0.055) == pytest.approx(0.055)
+    assert digital_idle(1.0, 0.055) == pytest.approx(1.0)
+    assert digital_idle(0.5, 0.1) == pytest.approx(0.55)
+
+
+# -------------------------------------------------------------------------------------------- TPA
+
+
+def test_tpa_factor():
+    assert tpa_factor(0.0, 65, 1350) == 1.0
+    assert tpa_factor(0.35, 65, 1350) == 1.0            # at the breakpoint
+    assert tpa_factor(1.0, 65, 1350) == pytest.approx(0.35)
+    mid = 0.35 + 0.65 / 2
+    assert tpa_factor(mid, 65, 1350) == pytest.approx(1.0 - 0.65 / 2)
+    ts = np.linspace(0.35, 1.0, 50)
+    f = np.array([tpa_factor(t, 65, 1350) for t in ts])
+    np.testing.assert_allclose(np.diff(f), np.diff(f)[0], atol=1e-12)   # linear above the breakpoint
+    assert tpa_factor(1.4, 65, 1350) == pytest.approx(0.35)            # throttle clamped
+    assert tpa_factor(1.0, 0, 1350) == 1.0
+    assert tpa_factor(1.0, 65, 2000) == 1.0
+    assert tpa_factor(0.5, 50, 1000) == pytest.approx(0.75)
+
+
+def test_tpa_modes():
+    d = RatesProfile(tpa_mode="D").as_array()
+    pd = RatesProfile(tpa_mode="PD").as_array()
+    assert tpa_pd_factors(1.0, d) == pytest.approx((1.0, 0.35))
+    assert tpa_pd_factors(1.0, pd) == pytest.approx((0.35, 0.35))
+    assert tpa_pd_factors(0.2, d) == (1.0, 1.0)
