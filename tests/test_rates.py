@@ -357,3 +357,55 @@ def test_tpa_modes():
     assert tpa_pd_factors(1.0, d) == pytest.approx((1.0, 0.35))
     assert tpa_pd_factors(1.0, pd) == pytest.approx((0.35, 0.35))
     assert tpa_pd_factors(0.2, d) == (1.0, 1.0)
+
+
+# ------------------------------------------------------------------------------ compiled hot path
+
+_NO_ALLOC_SCRIPT = """
+import numpy as np, numba
+from numba.core.runtime import rtsys
+from racemj.control.rates import (betaflight_actual, betaflight_mix, betaflight_mixer_body, default_rates,
+                                  stick_setpoints_into, tpa_pd_factors)
+a = default_rates().as_array(); out = np.zeros(4); o3 = np.zeros(3); body = betaflight_mixer_body()
+s = np.array([0.5, 0.2, -0.3, 0.9])
+
+@numba.njit
+def loop(n, body, a, s, out, o3):
+    acc = 0.0
+    for k in range(n):
+        stick_setpoints_into(a, s, o3)
+        acc += betaflight_mix(body, 0.01 * (k % 100), 0.05 * o3[0], 0.05 * o3[1], 0.05 * o3[2], a, out)
+        p, d = tpa_pd_factors(0.01 * (k % 100), a)
+        acc += p * d + betaflight_actual(s[1], 70.0, 670.0, 0.2)
+    return acc
+
+loop(1, body, a, s, out, o3)
+def allocs(n):
+    before = rtsys.get_allocation_stats().alloc
+    loop(n, body, a, s, out, o3)
+    return rtsys.get_allocation_stats().alloc - before
+@numba.njit
+def allocating(n):
+    acc = 0.0
+    for k in range(n):
+        acc += np.empty(2)[0] * 0.0
+    return acc
+
+allocating(1)
+before = rtsys.get_allocation_stats().alloc
+allocating(100)
+print(allocs(10), allocs(20000), rtsys.get_allocation_stats().alloc - before)
+"""
+
+
+def test_compiled_path_allocates_nothing_per_step():
+    """The per-step calls allocate nothing: the count of NRT allocations does not grow with steps."""
+    import os
+    import subprocess
+    import sys
+    env = dict(os.environ, NUMBA_NRT_STATS="1")
+    res = subprocess.run([sys.executable, "-c", _NO_ALLOC_SCRIPT], capture_output=True, text=True, env=env,
+                         timeout=120, check=True)
+    few, many, control = map(int, res.stdout.split())
+    assert control >= 100   # the counter sees allocations (the check is not vacuous)
+    assert few == many
