@@ -14,13 +14,10 @@ Sign mapping (stated once; every function here follows it)
 ----------------------------------------------------------
 Betaflight's *pilot* axes, as its sticks and its QuadX mixer table read them:
 
-====== ========================================== ================================
-axis   positive Betaflight (stick / table column) our body frame FLU (:mod:`racemj.conventions`)
-====== ========================================== ================================
-roll   stick right: right side goes down          +x_B (forward): right side down, same sign
-pitch  stick forward: nose goes down              +y_B (left): nose down, same sign
-yaw    stick right: nose goes right (CW from above) +z_B (up): nose left (CCW), **opposite sign**
-====== ========================================== ================================
+* roll — Betaflight + (stick right): right side goes down. Ours +x_B (forward): right side down. Same sign.
+* pitch — Betaflight + (stick forward): nose goes down. Ours +y_B (left): nose down. Same sign.
+* yaw — Betaflight + (stick right): nose goes right, clockwise from above. Ours +z_B (up): nose left,
+  counter-clockwise. **Opposite sign.**
 
 so ``(p, q, r)_B = BF_AXIS_SIGN_B · (roll, pitch, yaw)_Betaflight`` with
 :data:`BF_AXIS_SIGN_B` = ``(+1, +1, −1)``. This is read off the mixer table itself (props in,
