@@ -1,0 +1,122 @@
+"""A multiple-shooting time-optimal NLP over legs, each with its own duration (CasADi + IPOPT).
+
+Leg ``j`` has ``n`` intervals of length ``t_j / n``; the state nodes are shared at the leg
+boundaries, so node ``(j+1)·n`` is where leg ``j`` ends and its target constraint applies.
+The objective is ``Σ t_j`` plus the stage's small regularisation.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from .route import Target, target_constraints
+
+
+@dataclass(frozen=True)
+class ShootingProblem:
+    """What a stage hands to :func:`solve_shooting`.
+
+    Attributes:
+        step: CasADi Function ``(x, u, dt) → x⁺``.
+        nx, nu: state and input sizes.
+        x0: initial state (fixed), (nx,).
+        x_lb, x_ub: state bounds, (nx,) (±inf allowed; node 0 is fixed to x0).
+        u_lb, u_ub: input bounds, (nu,).
+        targets: the end target of each leg.
+        nodes: intervals per leg.
+        path: optional ``h(x, u)`` → CasADi column, constrained to ``[h_lb, h_ub]`` on every interval.
+        h_lb, h_ub: bounds of ``path``.
+        regularisation: optional ``r(X (nx, K+1), U (nu, K)) → scalar`` added to the cost.
+        x_final: optional fixed final state components: (indices, values).
+        t_bounds: (min, max) leg duration, s.
+    """
+
+    step: object
+    nx: int
+    nu: int
+    x0: np.ndarray
+    x_lb: np.ndarray
+    x_ub: np.ndarray
+    u_lb: np.ndarray
+    u_ub: np.ndarray
+    targets: list[Target]
+    nodes: int
+    path: object = None
+    h_lb: np.ndarray | None = None
+    h_ub: np.ndarray | None = None
+    regularisation: object = None
+    x_final: tuple | None = None
+    t_bounds: tuple[float, float] = (1e-3, 120.0)
+
+
+@dataclass(frozen=True)
+class ShootingSolution:
+    """IPOPT's answer: leg durations t (L,), s; states X (nx, K+1); inputs U (nu, K); status."""
+
+    t_legs: np.ndarray
+    X: np.ndarray
+    U: np.ndarray
+    success: bool
+    status: str
+    iterations: int
+    solve_time_s: float
+
+
+def solve_shooting(prob: ShootingProblem, *, t_guess: np.ndarray, X_guess: np.ndarray, U_guess: np.ndarray,
+                   max_iter: int = 1000, tol: float = 1e-6, print_level: int = 0) -> ShootingSolution:
+    """Build and solve the NLP; guesses as in :class:`ShootingSolution`, shapes (L,), (nx, K+1), (nu, K)."""
+    import casadi as ca
+
+    L, n, nx, nu = len(prob.targets), prob.nodes, prob.nx, prob.nu
+    K = L * n
+    # MX with the interval step mapped (not inlined): the NLP builds in well under a second and
+    # CasADi differentiates the one-interval SX function, not a graph of K copies.
+    t = ca.MX.sym("t", L)
+    X = ca.MX.sym("X", nx, K + 1)
+    U = ca.MX.sym("U", nu, K)
+    dt = ca.repmat(t.T, n, 1).reshape((1, K)) / n  # (1, K): interval k lasts t_{k // n} / n
+    x_next = prob.step.map(K)(X[:, :K], U, dt)
+    g, lbg, ubg = [ca.vec(X[:, 1:] - x_next)], [np.zeros(nx * K)], [np.zeros(nx * K)]
+    if prob.path is not None:
+        h = prob.path.map(K)(X[:, :K], U)
+        g.append(ca.vec(h))
+        lbg.append(np.tile(prob.h_lb, K))
+        ubg.append(np.tile(prob.h_ub, K))
+    for j, target in enumerate(prob.targets):
+        gj, lj, uj = target_constraints(target, X[0:3, (j + 1) * n])
+        g.extend(gj)
+        lbg.append(np.asarray(lj, dtype=float))
+        ubg.append(np.asarray(uj, dtype=float))
+    cost = ca.sum1(t)
+    if prob.regularisation is not None:
+        cost = cost + prob.regularisation(X, U)
+    w = ca.vertcat(t, ca.vec(X), ca.vec(U))
+    x_lb = np.tile(prob.x_lb, (K + 1, 1)).T.copy()
+    x_ub = np.tile(prob.x_ub, (K + 1, 1)).T.copy()
+    x_lb[:, 0] = x_ub[:, 0] = prob.x0
+    if prob.x_final is not None:
+        idx, val = prob.x_final
+        x_lb[idx, -1] = x_ub[idx, -1] = val
+    lbw = np.concatenate([np.full(L, prob.t_bounds[0]), x_lb.T.ravel(), np.tile(prob.u_lb, K)])
+    ubw = np.concatenate([np.full(L, prob.t_bounds[1]), x_ub.T.ravel(), np.tile(prob.u_ub, K)])
+    w0 = np.concatenate([np.asarray(t_guess, float), np.asarray(X_guess, float).T.ravel(),
+                         np.asarray(U_guess, float).T.ravel()])
+    w0 = np.clip(w0, lbw, ubw)
+    nlp = {"x": w, "f": cost, "g": ca.vertcat(*g)}
+    opts = {"ipopt.print_level": print_level, "print_time": False, "ipopt.max_iter": max_iter, "ipopt.tol": tol,
+            "ipopt.acceptable_tol": 1e-4, "ipopt.acceptable_iter": 10, "ipopt.mu_strategy": "adaptive",
+            "ipopt.sb": "yes"}
+    solver = ca.nlpsol("racemj_plan", "ipopt", nlp, opts)
+    t0 = time.perf_counter()
+    sol = solver(x0=w0, lbx=lbw, ubx=ubw, lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
+    elapsed = time.perf_counter() - t0
+    stats = solver.stats()
+    wv = np.asarray(sol["x"]).ravel()
+    Xs = wv[L:L + nx * (K + 1)].reshape(K + 1, nx).T
+    Us = wv[L + nx * (K + 1):].reshape(K, nu).T
+    return ShootingSolution(t_legs=wv[:L].copy(), X=Xs, U=Us, success=bool(stats["success"]),
+                            status=str(stats["return_status"]), iterations=int(stats.get("iter_count", -1)),
+                            solve_time_s=elapsed)
