@@ -27,7 +27,7 @@ class ShootingProblem:
         u_lb, u_ub: input bounds, (nu,).
         targets: the end target of each leg.
         nodes: intervals per leg.
-        path: optional ``h(x, u)`` → CasADi column, constrained to ``[h_lb, h_ub]`` on every interval.
+        path: optional ``h(x, u)`` → CasADi column, constrained to ``[h_lb, h_ub]`` at every node.
         h_lb, h_ub: bounds of ``path``.
         regularisation: optional ``r(X (nx, K+1), U (nu, K)) → scalar`` added to the cost.
         x_final: optional fixed final state components: (indices, values).
@@ -81,10 +81,11 @@ def solve_shooting(prob: ShootingProblem, *, t_guess: np.ndarray, X_guess: np.nd
     x_next = prob.step.map(K)(X[:, :K], U, dt)
     g, lbg, ubg = [ca.vec(X[:, 1:] - x_next)], [np.zeros(nx * K)], [np.zeros(nx * K)]
     if prob.path is not None:
-        h = prob.path.map(K)(X[:, :K], U)
+        # every node, the last with the command held over the last interval
+        h = prob.path.map(K + 1)(X, ca.horzcat(U, U[:, K - 1]))
         g.append(ca.vec(h))
-        lbg.append(np.tile(prob.h_lb, K))
-        ubg.append(np.tile(prob.h_ub, K))
+        lbg.append(np.tile(prob.h_lb, K + 1))
+        ubg.append(np.tile(prob.h_ub, K + 1))
     for j, target in enumerate(prob.targets):
         gj, lj, uj = target_constraints(target, X[0:3, (j + 1) * n])
         g.extend(gj)

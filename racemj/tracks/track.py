@@ -196,12 +196,17 @@ def _text(data: dict, key: str, default: str, source: Any) -> str:
 def _point_segment_distance_xy(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
     """Top-view distance from point ``p`` to segment ``a``–``b``, m."""
     ab = b[:2] - a[:2]
+    if float(np.dot(ab, ab)) < 1e-18:  # a vertical segment (stacked waypoints) is a point from above
+        return float(np.linalg.norm(p[:2] - a[:2]))
     t = float(np.dot(p[:2] - a[:2], ab) / np.dot(ab, ab))
     t = min(1.0, max(0.0, t))
     return float(np.linalg.norm(a[:2] + t * ab - p[:2]))
 
 
-def _parse_waypoints(data: dict, source: Any) -> np.ndarray:
+def _parse_waypoints(data: dict, source: Any) -> tuple[np.ndarray, list[tuple[int, int]]]:
+    """The waypoints, shape (N, 3), and the stacked pairs ``(i, j = i+1 mod N)``: consecutive points
+    closer than MIN_SEGMENT_M from above but at least that far apart in 3-D; those are allowed only
+    with a gate at both (checked in :func:`_check_stacked`)."""
     if "waypoints" not in data:
         raise config_error(source, "waypoints", None, "required: a list of at least 3 [x, y, z] points, m")
     raw = data["waypoints"]
@@ -212,15 +217,36 @@ def _parse_waypoints(data: dict, source: Any) -> np.ndarray:
         if p[2] <= 0.0:
             raise config_error(source, f"waypoints[{i}]", raw[i], f"waypoint {i + 1}: altitude z must be > 0 m")
     n = len(wps)
+    stacked = []
     for i in range(n):
         j = (i + 1) % n
         d = float(np.linalg.norm(wps[j, :2] - wps[i, :2]))
         if d < MIN_SEGMENT_M:
-            raise config_error(
-                source, f"waypoints[{j}]", raw[j],
-                f"waypoint {j + 1} repeats (or is {d:.3f} m from) waypoint {i + 1} {raw[i]}; consecutive "
-                f"waypoints (the last and the first too) must be at least {MIN_SEGMENT_M} m apart in the top view")
-    return wps
+            if float(np.linalg.norm(wps[j] - wps[i])) >= MIN_SEGMENT_M:
+                stacked.append((i, j))
+                continue
+            raise _repeat_error(source, raw, i, j, d)
+    return wps, stacked
+
+
+def _repeat_error(source: Any, raw: list, i: int, j: int, d: float) -> RacemjError:
+    return config_error(
+        source, f"waypoints[{j}]", raw[j],
+        f"waypoint {j + 1} repeats (or is {d:.3f} m from) waypoint {i + 1} {raw[i]}; consecutive "
+        f"waypoints (the last and the first too) must be at least {MIN_SEGMENT_M} m apart in the top view, "
+        "unless both carry gates whose openings are stacked one above the other (a split-S)")
+
+
+def _check_stacked(wps: np.ndarray, gates: tuple, stacked: list, raw: list, source: Any) -> None:
+    """Stacked consecutive waypoints need a gate at both, the openings one above the other without
+    overlapping. The pilot's eq-8 switch (top-view distance) cannot tell them apart; the gate planes
+    can, and the planner uses them."""
+    by_wp = {g.waypoint: g for g in gates}
+    for i, j in stacked:
+        gi, gj = by_wp.get(i), by_wp.get(j)
+        d = float(np.linalg.norm(wps[j, :2] - wps[i, :2]))
+        if gi is None or gj is None or abs(wps[j, 2] - wps[i, 2]) < 0.5 * (gi.height + gj.height):
+            raise _repeat_error(source, raw, i, j, d)
 
 
 def _default_gate_yaw(wps: np.ndarray, i: int) -> float:
@@ -228,8 +254,9 @@ def _default_gate_yaw(wps: np.ndarray, i: int) -> float:
     n = len(wps)
     u_in = wps[i, :2] - wps[i - 1, :2]
     u_out = wps[(i + 1) % n, :2] - wps[i, :2]
-    u_in /= np.linalg.norm(u_in)
-    u_out /= np.linalg.norm(u_out)
+    # a stacked neighbour gives no top-view direction: the other one alone decides
+    u_in = u_in / np.linalg.norm(u_in) if np.linalg.norm(u_in) >= MIN_SEGMENT_M else np.zeros(2)
+    u_out = u_out / np.linalg.norm(u_out) if np.linalg.norm(u_out) >= MIN_SEGMENT_M else np.zeros(2)
     s = u_in + u_out
     if np.linalg.norm(s) < 1e-9:  # a hairpin: no bisector; face the arrival (the pole check rejects it)
         s = u_in
@@ -279,7 +306,7 @@ def _parse_gates(data: dict, wps: np.ndarray, source: Any) -> tuple[Gate, ...]:
         heading_in = math.atan2(arrival[1], arrival[0])
         if "yaw_deg" in item:
             yaw = number(item["yaw_deg"], source, f"{key}.yaw_deg") * DEG
-            if math.cos(yaw - heading_in) <= 0.0:
+            if np.linalg.norm(arrival) >= MIN_SEGMENT_M and math.cos(yaw - heading_in) <= 0.0:
                 raise config_error(source, f"{key}.yaw_deg", item["yaw_deg"],
                                    f"the gate must face the arrival direction {heading_in / DEG:.1f} deg "
                                    "within +-90 deg (yaw is the flight direction through it)")
@@ -364,8 +391,9 @@ def track_from_dict(data: dict, source: str | Path | None = None) -> Track:
         raise config_error(source, "(top level)", data, "a mapping of keys")
     check_keys(data, _TOP_KEYS, source)
     stem = Path(source).stem if source is not None else "track"
-    wps = _parse_waypoints(data, source)
+    wps, stacked = _parse_waypoints(data, source)
     gates = _parse_gates(data, wps, source)
+    _check_stacked(wps, gates, stacked, data["waypoints"], source)
     start, yaw = _parse_start(data, wps, source)
     track = Track(
         name=_text(data, "name", stem, source),
@@ -379,6 +407,16 @@ def track_from_dict(data: dict, source: str | Path | None = None) -> Track:
     )
     _check_start_clear(track, source)
     return track
+
+
+BENCHMARK_SUBDIR = "benchmark"
+"""Folder under the tracks folder for published benchmark tracks (e.g. ``split_s``): loadable by
+name, but not among :func:`track_names` (the five FPV tracks the paper's pilot flies and sweeps cover)."""
+
+
+def benchmark_track_names() -> list[str]:
+    """Names of the shipped benchmark tracks, sorted."""
+    return sorted(p.stem for p in (Path(TRACKS_DIR) / BENCHMARK_SUBDIR).glob("*.yaml"))
 
 
 def track_names() -> list[str]:
@@ -398,7 +436,9 @@ def load_track(name_or_path: str | Path) -> Track:
         path = Path(name_or_path)
     else:
         path = Path(TRACKS_DIR) / f"{text}.yaml"
+        if not path.is_file():  # the planner's benchmark tracks (not flown by the paper's pilot)
+            path = Path(TRACKS_DIR) / BENCHMARK_SUBDIR / f"{text}.yaml"
         if not path.is_file():
-            raise RacemjError(f"unknown track {text!r}; known tracks: {', '.join(track_names())} "
+            raise RacemjError(f"unknown track {text!r}; known tracks: {', '.join(track_names() + benchmark_track_names())} "
                               "(or give the path of a track YAML file)")
     return track_from_dict(load_yaml(path), path)
