@@ -12,7 +12,7 @@ import sys
 from ..errors import RacemjError
 
 # Modules that add subcommands: each has ``register(subparsers)``; a subcommand sets ``func``.
-_COMMAND_MODULES = ("airframes", "fly", "design", "sweep", "viz", "bench")
+_COMMAND_MODULES = ("airframes", "fly", "design", "sweep", "viz", "bench", "optimal")
 
 
 class _Parser(argparse.ArgumentParser):

@@ -255,3 +255,19 @@ def quad_model_from_file(path: str | Path) -> QuadModel:
         cda_B=np.array(vector(data.get("cda_m2", [0.0, 0.0, 0.0]), 3, path, "cda_m2")),
         rate_max_B=np.array(vector(data.get("rate_max_rad_s"), 3, path, "rate_max_rad_s")),
         source=str(data.get("source", path)))
+
+
+BENCHMARK_DIR = Path(__file__).resolve().parent.parent / "airframe" / "benchmark"
+"""Planner-only quadrotors from the literature (``<NAME>.yaml``, read by :func:`quad_model_from_file`)."""
+
+
+def load_planner_model(name_or_path: str | Path) -> QuadModel:
+    """A benchmark quadrotor by name (``CPC_QUAD``, see :data:`BENCHMARK_DIR`), else a vehicle
+    (seed airframe name or vehicle YAML, :func:`racemj.vehicle.load_vehicle`) through
+    :func:`quad_model_from_vehicle`."""
+    from ..vehicle import load_vehicle
+
+    bench = BENCHMARK_DIR / f"{name_or_path}.yaml"
+    if "/" not in str(name_or_path) and bench.is_file():
+        return quad_model_from_file(bench)
+    return quad_model_from_vehicle(load_vehicle(name_or_path))
