@@ -1,0 +1,211 @@
+"""Time-optimal planning: closed-form point mass, limits of the full model, the file, the cache, bad input."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from racemj.cli import main
+from racemj.errors import RacemjError
+from racemj.planning import quad_model_from_file, quad_model_from_vehicle
+from racemj.planning.model import BENCHMARK_DIR, sagged_full_throttle_voltage
+from racemj.planning.plan import plan_lap
+from racemj.planning.route import Target, route_targets, target_violation
+from racemj.planning.solve import PlannerSettings, solve_point_mass_route
+from racemj.planning.trajectory import read_trajectory, write_trajectory
+from racemj.physics.steady import steady_rotor
+from racemj.tracks import load_track, track_from_dict
+from racemj.vehicle import load_vehicle
+
+TINY = {"name": "tiny", "start": {"position": [-2.0, 0.0, 1.5], "yaw_deg": 0},
+        "waypoints": [[0, 0, 1.5], [6, 3, 1.5], [0, 6, 1.5]],
+        "gate_defaults": {"width_m": 2.0, "height_m": 1.8, "pole_radius_m": 0.05}, "gates": "all"}
+
+
+@pytest.fixture(scope="module")
+def sy250():
+    return quad_model_from_vehicle(load_vehicle("SY250"))
+
+
+@pytest.fixture(scope="module")
+def cache_folder(tmp_path_factory):
+    return tmp_path_factory.mktemp("cache")
+
+
+@pytest.fixture(scope="module")
+def tiny_plan(sy250, cache_folder):
+    return plan_lap(sy250, track_from_dict(TINY), settings=PlannerSettings(nodes=10), cache_folder=cache_folder)
+
+
+def _gate(x: float) -> Target:
+    return Target(0, np.array([x, 0.0, 0.0]), np.array([1.0, 0, 0]), np.array([0, 1.0, 0]), 0.0, 0.0)
+
+
+# --- the model ---------------------------------------------------------------------------------
+
+def test_model_reads_the_compiled_vehicle(sy250):
+    # mass and hover: the hover thrusts carry the weight with zero torque (allocation from r_B)
+    assert sy250.allocation @ sy250.hover_thrusts() == pytest.approx([sy250.weight, 0, 0, 0], abs=1e-9)
+    assert 0.5 < sy250.mass < 0.7  # SPEC §2: all-up 5-inch class
+    # the sagged voltage is a fixed point of V = V_oc − R·4·I(V), and below the 50 % open-circuit voltage
+    prop = load_vehicle("SY250").propulsion
+    v = sagged_full_throttle_voltage(prop)
+    i = steady_rotor(1.0, v, prop).supply_current
+    assert v == pytest.approx(4 * 3.84 - prop.battery.internal_resistance * 4 * i, abs=1e-6)
+    assert sy250.thrust_max == pytest.approx(steady_rotor(1.0, v, prop).thrust)
+    # the inflow fit starts at the static thrust and falls with axial airspeed
+    assert sy250.thrust_limit(0.0) == pytest.approx(sy250.thrust_max)
+    assert sy250.thrust_limit(20.0) < 0.8 * sy250.thrust_max
+    assert 0.01 < sy250.rotor_tau < 0.08  # SPEC §3: 20–40 ms class, paper 60 ms
+
+
+def test_cpc_quad_file_is_the_published_one():
+    m = quad_model_from_file(BENCHMARK_DIR / "CPC_QUAD.yaml")
+    assert m.mass == 0.85 and m.thrust_to_weight == pytest.approx(3.3)
+    assert np.linalg.norm(m.r_B, axis=1) == pytest.approx([0.15] * 4)
+    assert m.rate_max_B.tolist() == [15.0, 15.0, 0.3]
+
+
+# --- point mass ----------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("d, a", [(10.0, 20.0), (50.0, 30.0)])
+def test_point_mass_bang_bang_matches_closed_form(d, a):
+    # rest to rest over d at |a| ≤ a, no gravity or drag: t = 2 √(d/a); RK4 is exact for piecewise-constant
+    # acceleration and the switch falls on a node (even node count), so the solver matches to 1e-4
+    r = solve_point_mass_route([0, 0, 0], [_gate(d)], accel_max=a, gravity=0.0, nodes=20, end_at_rest=True)
+    assert r.success
+    assert r.t_legs.sum() == pytest.approx(2 * math.sqrt(d / a), rel=1e-3)
+
+
+def test_point_mass_on_a_tiny_track_converges_within_its_limits(sy250):
+    track = track_from_dict(TINY)
+    targets = route_targets(track, 1, gate_margin=0.25, waypoint_radius=0.3)
+    a_max = 4 * sy250.thrust_max / sy250.mass
+    r = solve_point_mass_route(track.start_position_W, targets, accel_max=a_max, nodes=10)
+    assert r.success and len(r.t_legs) == 1 + track.n_waypoints
+    assert np.max(np.linalg.norm(r.U, axis=0)) <= a_max * (1 + 1e-6)
+    for j, tg in enumerate(targets):
+        assert target_violation(tg, r.X[0:3, (j + 1) * 10]) < 1e-6
+
+
+# --- full model ---------------------------------------------------------------------------------
+
+def test_full_model_respects_limits_and_passes_every_gate(tiny_plan, sy250):
+    s, tr = tiny_plan.summary, tiny_plan.trajectory
+    lim = s["limits"]
+    assert lim["ok"]
+    assert tr.thrust.max() <= sy250.thrust_max + 1e-3 and tr.thrust.min() >= sy250.thrust_min - 1e-3
+    assert np.all(np.abs(tr.omega_B).max(axis=0) <= sy250.rate_max_B + 1e-3)
+    assert lim["max_gate_violation_m"] < 1e-3
+    # the integrator is not exploited: 8x finer integration lands within 5 cm of every node
+    assert lim["interval_defect_m"] < 0.05
+    # timed as the simulator: a lap is the legs 1->2 ... N->1, after the start leg
+    assert s["lap_time_s"] == pytest.approx(sum(s["leg_times_s"]))
+    assert s["total_time_s"] == pytest.approx(s["start_to_gate1_s"] + s["lap_time_s"])
+    # unit quaternions, and the run starts hovering at the start pose
+    assert np.linalg.norm(tr.q_WB, axis=1) == pytest.approx(np.ones(len(tr.t)))
+    assert tr.p_W[0] == pytest.approx([-2.0, 0.0, 1.5]) and np.all(tr.v_W[0] == 0)
+    # the full model is slower than its point-mass warm start but not by much (less than 30 %)
+    pm = s["stages"]["point_mass"]["lap_time_s"]
+    assert pm < s["lap_time_s"] * 1.001 and s["lap_time_s"] < 1.3 * pm
+
+
+def test_trajectory_file_round_trips(tiny_plan, tmp_path):
+    path = write_trajectory(tmp_path / "lap.npz", tiny_plan.trajectory)
+    back = read_trajectory(path)
+    for name in ("t", "p_W", "v_W", "q_WB", "omega_B", "thrust", "thrust_cmd", "leg"):
+        assert np.array_equal(getattr(back, name), getattr(tiny_plan.trajectory, name)), name
+    assert not list(tmp_path.glob(".*tmp"))  # nothing half-written left
+
+
+def test_cache_hit_returns_the_same_result_without_solving(sy250, tiny_plan, cache_folder, monkeypatch):
+    import racemj.planning.plan as plan_mod
+
+    def solve_again(*args, **kwargs):
+        raise AssertionError("solved again")
+
+    monkeypatch.setattr(plan_mod, "plan_stages", solve_again)
+    again = plan_lap(sy250, track_from_dict(TINY), settings=PlannerSettings(nodes=10), cache_folder=cache_folder)
+    assert again.from_cache and not tiny_plan.from_cache
+    assert again.summary["lap_time_s"] == tiny_plan.summary["lap_time_s"]
+    assert np.array_equal(again.trajectory.p_W, tiny_plan.trajectory.p_W)
+    # other settings are another key: a miss, so it would solve
+    with pytest.raises(AssertionError, match="solved again"):
+        plan_lap(sy250, track_from_dict(TINY), settings=PlannerSettings(nodes=11), cache_folder=cache_folder)
+
+
+def test_cache_dir_follows_the_environment(monkeypatch, tmp_path):
+    from racemj.planning.cache import cache_dir
+
+    monkeypatch.setenv("RACEMJ_CACHE_DIR", str(tmp_path / "c"))
+    assert cache_dir() == tmp_path / "c"
+    monkeypatch.delenv("RACEMJ_CACHE_DIR")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "x"))
+    assert cache_dir() == tmp_path / "x" / "racemj" / "planning"
+
+
+# --- tracks -------------------------------------------------------------------------------------
+
+def test_split_s_loads_with_gates_4_above_5():
+    t = load_track("split_s")
+    assert t.n_waypoints == 7 and len(t.gates) == 7 and t.laps == 2
+    g4, g5 = t.gate_at(3), t.gate_at(4)
+    assert np.allclose(g4.center_W[:2], g5.center_W[:2])
+    assert g4.center_W[2] - g4.height / 2 >= g5.center_W[2] + g5.height / 2  # stacked, not overlapping
+    assert math.cos(g4.yaw - g5.yaw) == pytest.approx(-1.0)  # one frame, flown both ways
+
+
+def test_stacked_waypoints_without_gates_are_still_rejected():
+    with pytest.raises(RacemjError, match="repeats"):
+        track_from_dict({"waypoints": [[0, 0, 2], [20, 0, 2], [20, 0, 4.5], [20, 20, 2]]})
+
+
+# --- bad input ----------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("argv, what", [
+    (["optimal", "SY250", "nowhere"], "unknown track"),
+    (["optimal", "SY250", "square", "--laps", "0"], "--laps"),
+    (["optimal", "SY250", "square", "--nodes", "1"], "--nodes"),
+    (["optimal", "XY999", "square"], "unknown airframe"),
+])
+def test_bad_input_is_one_line_and_exit_2(argv, what, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("racemj: error:") and what in err and err.count("\n") == 1
+
+
+def test_bad_settings_raise_racemj_error():
+    with pytest.raises(RacemjError, match="nodes"):
+        PlannerSettings(nodes=1)
+    with pytest.raises(RacemjError, match="laps"):
+        route_targets(load_track("square"), 0, gate_margin=0.25, waypoint_radius=0.3)
+
+
+def test_cli_json_and_out(tmp_path, monkeypatch, capsys):
+    import json
+
+    import yaml
+
+    monkeypatch.setenv("RACEMJ_CACHE_DIR", str(tmp_path / "cache"))
+    track = tmp_path / "tiny.yaml"
+    track.write_text(yaml.safe_dump(TINY))
+    assert main(["optimal", "SY250", str(track), "--nodes", "8", "--json", "--out", str(tmp_path / "out")]) == 0
+    s = json.loads(capsys.readouterr().out)
+    assert {"lap_time_s", "leg_times_s", "solve_time_s", "limits", "stages"} <= set(s)
+    assert len(s["leg_times_s"]) == 3 and s["limits"]["ok"]
+    names = sorted(p.name for p in (tmp_path / "out").iterdir())
+    assert names == ["SY250-tiny-optimal.json", "SY250-tiny-optimal.npz", "SY250-tiny-optimal.png"]
+
+
+def test_sy250_square_is_fast_to_solve_and_beats_the_paper_pilot(sy250):
+    # issue 13: under 60 s on the 2-core machine; at least 30 % under the paper pilot's lap (9.70 s measured
+    # with `racemj fly SY250 square`; its 22 m/s top speed is the pilot's cap, not the airframe's)
+    import time
+
+    t0 = time.perf_counter()
+    r = plan_lap(sy250, load_track("square"), use_cache=False)
+    assert time.perf_counter() - t0 < 60.0
+    assert r.summary["limits"]["ok"]
+    assert r.summary["lap_time_s"] < 0.7 * 9.70
