@@ -49,7 +49,7 @@ def cmd_optimal(args) -> int:
               f"laps " + ", ".join(f"{t:.3f}" for t in s["lap_times_s"]) + " s), top speed "
               f"{s['max_speed_m_s']:.1f} m/s")
         print("legs: " + ", ".join(f"{l} {t:.3f} s" for l, t in zip(s["leg_labels"], s["leg_times_s"])))
-        print(f"solved in {s['solve_time_s']:.1f} s" + (" (cached)" if result.from_cache else "")
+        print(f"solved in {s['solve_time_s']:.1f} s" + (" (earlier; this result is from the cache)" if result.from_cache else "")
               + f"; limits {'respected' if lim['ok'] else 'EXCEEDED'}: thrust {lim['max_thrust_n']:.2f}/"
               f"{lim['thrust_max_n']:.2f} N, rates " + "/".join(f"{r:.1f}" for r in lim["max_rate_rad_s"]) + " rad/s")
         if out is not None:
