@@ -138,25 +138,15 @@ class QuadModel:
 
 
 def sagged_full_throttle_voltage(propulsion, soc: float = PLANNING_SOC) -> float:
-    """Pack voltage at full throttle on all four motors: ``V = V_oc(SoC) − R_int · 4 · I_supply(V)``, V.
-
-    ``I_supply(V)`` is one motor's battery-side current at full throttle from the steady motor model;
-    the fixed point is found with a bracketed root finder (brentq on [0.2 V_oc, V_oc]).
-    """
-    from scipy.optimize import brentq
-
+    """Pack voltage at full throttle on all four motors, ``V = V_oc(SoC) − R_int · 4 · I_supply(V)``, V
+    (:func:`racemj.physics.steady.full_throttle`, the one steady model, ESC current limit included)."""
     from ..physics.battery import battery_ocv
-    from ..physics.steady import steady_rotor
+    from ..physics.steady import full_throttle
 
     b = propulsion.battery
     v_oc = float(battery_ocv(soc, b.soc_table, b.cell_voltage_table, b.cells))
-    if b.internal_resistance == 0.0:
-        return v_oc
-
-    def residual(v: float) -> float:
-        return v - (v_oc - b.internal_resistance * 4.0 * steady_rotor(1.0, v, propulsion).supply_current)
-
-    return float(brentq(residual, 0.2 * v_oc, v_oc, xtol=1e-9))
+    s = full_throttle(v_oc, propulsion)
+    return float(s.motor_voltage / s.duty) if s.duty > 0 else v_oc
 
 
 INFLOW_FIT_RANGE = (-10.0, 40.0)
