@@ -2,75 +2,66 @@
 
 from __future__ import annotations
 
-import json
-import os
-import tempfile
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .errors import RacemjError
-from .sim.runner import Episode
 
-
-def _atomic_write_bytes(path: Path, data: bytes) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        os.chmod(tmp, 0o644)  # mkstemp makes it private; results are ordinary files
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+if TYPE_CHECKING:  # the simulator is not needed to read or write results
+    from .sim.runner import Episode
 
 
 def write_json(path: Path, obj) -> None:
     """Write ``obj`` as indented JSON, atomically."""
-    _atomic_write_bytes(Path(path), (json.dumps(obj, indent=2) + "\n").encode())
+    from .io import write_json as _write_json
+
+    _write_json(Path(path), obj)
 
 
 def write_trace(path: Path, trace: np.ndarray, columns) -> None:
     """Write a trace (rows × columns) as a Parquet table, atomically."""
     import pyarrow as pa
-    import pyarrow.parquet as pq
 
-    table = pa.table({name: trace[:, i] for i, name in enumerate(columns)})
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        pq.write_table(table, tmp)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    from .io import write_parquet
+
+    write_parquet(Path(path), pa.table({name: trace[:, i] for i, name in enumerate(columns)}))
 
 
 def read_trace(path: Path) -> dict[str, np.ndarray]:
     """Read a saved trace back as ``{column: array}``."""
+    import pyarrow as pa
     import pyarrow.parquet as pq
 
-    table = pq.read_table(path)
+    try:
+        table = pq.read_table(path)
+    except (OSError, pa.ArrowException) as exc:
+        raise RacemjError(f"{path}: not a readable trace ({_first_line(exc)})") from None
     return {name: table.column(name).to_numpy() for name in table.column_names}
 
 
-def check_output_dir(out_dir: str | Path, flag: str = "--out") -> Path:
-    """Create ``out_dir`` (and parents) or fail with a clear error naming the flag."""
-    out = Path(out_dir)
+def trace_rows(path: Path) -> int:
+    """Number of rows of a saved trace, from its Parquet footer (cheap); a broken file raises RacemjError."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
     try:
-        out.mkdir(parents=True, exist_ok=True)
-        probe = out / ".racemj-write-test"
-        probe.write_text("")
-        probe.unlink()
-    except OSError as exc:
-        raise RacemjError(f"{flag} = {str(out)!r}: cannot write there ({exc.strerror})") from None
-    return out
+        return int(pq.read_metadata(path).num_rows)
+    except (OSError, pa.ArrowException) as exc:
+        raise RacemjError(f"{path}: not a readable trace ({_first_line(exc)})") from None
+
+
+def _first_line(exc: BaseException) -> str:
+    text = str(exc).strip()
+    return text.splitlines()[0] if text else type(exc).__name__
+
+
+def check_output_dir(out_dir: str | Path, flag: str = "--out") -> Path:
+    """Create ``out_dir`` (and parents, remembered for clean-up on failure) or fail naming the flag."""
+    from .io import probe_dir
+
+    return probe_dir(out_dir, flag)
 
 
 def save_episode(episode: Episode, out_dir: str | Path) -> dict[str, Path]:

@@ -42,11 +42,24 @@ def resolve_airframe(name_or_path: str | Path) -> Path:
         if name.lower() == text.lower():
             return seed_airframe_path(name)
     path = Path(text)
+    if path.is_dir():
+        raise RacemjError(f"{path}: is a folder, not an airframe file (give a .yaml file or a seed name)")
     if path.suffix in (".yaml", ".yml") or path.exists():
         if not path.is_file():
             raise RacemjError(f"{path}: airframe file not found")
         return path
     raise RacemjError(f"unknown airframe {text!r}: known airframes are {', '.join(names)} (or give a .yaml file)")
+
+
+def check_user_name(vehicle: Vehicle, flag: str, *, force: bool = False) -> None:
+    """A user airframe may not take a seed airframe's name (its model and results would be mistaken for
+    the seed's), unless ``force`` (``build --force --out DIR``)."""
+    if vehicle.is_seed or force:
+        return
+    seeds = {n.lower(): n for n in seed_airframe_names()}
+    if vehicle.name.lower() in seeds:
+        raise RacemjError(f"{vehicle.source}: name = {vehicle.name!r}: the name of a seed airframe; give your "
+                          f"airframe its own name (the seed names are {', '.join(seed_airframe_names())})")
 
 
 def vehicle_from_dict(data: dict, source) -> Vehicle:

@@ -15,10 +15,14 @@ from .errors import RacemjError, config_error
 def load_yaml(path: str | Path) -> dict:
     """Load a YAML mapping with ``yaml.safe_load``; malformed files raise :class:`RacemjError`."""
     path = Path(path)
+    if path.is_dir():
+        raise RacemjError(f"{path}: is a folder, not a YAML file")
     try:
-        text = path.read_text()
+        text = path.read_bytes().decode("utf-8")
     except OSError as exc:
         raise RacemjError(f"{path}: cannot read file ({exc.strerror})") from None
+    except UnicodeDecodeError as exc:
+        raise RacemjError(f"{path}: not a text (UTF-8) YAML file: undecodable byte at offset {exc.start}") from None
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as exc:

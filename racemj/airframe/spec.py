@@ -601,7 +601,7 @@ def airframe_from_dict(data: Mapping, source: str | Path | None, prop_diameter: 
     """
     if not isinstance(data, Mapping):
         raise RacemjError(f"{source}: expected a mapping of airframe keys, got {type(data).__name__}")
-    check_keys(data, TOP_KEYS, source)
+    check_keys(data, TOP_KEYS + ("propulsion",), source)  # propulsion: read by racemj.vehicle
     for k in REQUIRED_KEYS:
         if k not in data:
             raise config_error(source, k, None, "required key missing (required: " + ", ".join(REQUIRED_KEYS) + ")")

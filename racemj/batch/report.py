@@ -10,8 +10,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -64,7 +62,10 @@ def _trace(sweep: Path, run_id: str) -> dict[str, np.ndarray] | None:
     from ..results import read_trace
 
     path = sweep / "runs" / run_id / "trace.parquet"
-    return read_trace(path) if path.is_file() else None
+    try:
+        return read_trace(path) if path.is_file() else None
+    except RacemjError:  # a broken trace is left out of the figures; the next sweep recomputes it
+        return None
 
 
 def _ok(r: dict) -> bool:
@@ -93,10 +94,9 @@ def _f(x, fmt: str = ".2f") -> str:
 
 
 def _write_text(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
+    from ..io import write_text
+
+    write_text(path, text)
 
 
 def _write_csv(path: Path, header: list[str], rows: list[list]) -> None:
@@ -111,30 +111,49 @@ def _write_csv(path: Path, header: list[str], rows: list[list]) -> None:
 
 
 def _save(fig, path: Path) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".png")
-    os.close(fd)
-    fig.savefig(tmp, dpi=110, bbox_inches="tight")
-    os.replace(tmp, path)
+    from ..io import save_figure
+
+    save_figure(fig, path, dpi=110, bbox_inches="tight")
 
 
 # ---- figures ---------------------------------------------------------------------------------------------------------
 
-def _fig_heatmap(cell, frames, tracks, path: Path) -> None:
+def _fig_heatmap(cell, frames, tracks, path: Path, laps_label: str = "one lap") -> None:
+    """Lap time per airframe × track; each track (column) has its own colour scale, since tracks differ
+    in length, and each cell's text colour is chosen against the colour drawn under it."""
     import matplotlib.pyplot as plt
+    from matplotlib import colormaps
 
     data = np.array([[cell[(a, t)]["lap_time_s"] if (a, t) in cell and _ok(cell[(a, t)]) else np.nan
                       for t in tracks] for a in frames], dtype=float)
-    fig, ax = plt.subplots(figsize=(1.3 * len(tracks) + 2.5, 0.38 * len(frames) + 1.5))
-    im = ax.imshow(data, cmap="viridis_r", aspect="auto")
+    cmap = colormaps["viridis_r"]
+    fig, ax = plt.subplots(figsize=(1.5 * len(tracks) + 2.5, 0.38 * len(frames) + 1.8))
+    rgba = np.ones(data.shape + (4,))
+    rgba[..., :3] = 0.92  # no result: light grey
+    for j in range(len(tracks)):
+        col = data[:, j]
+        if np.isfinite(col).any():
+            lo, hi = np.nanmin(col), np.nanmax(col)
+            norm = (col - lo) / (hi - lo) if hi > lo else np.full_like(col, 0.5)
+            for i in np.flatnonzero(np.isfinite(col)):
+                rgba[i, j] = cmap(norm[i])
+    ax.imshow(rgba, aspect="auto")
     for i in range(len(frames)):
         for j in range(len(tracks)):
-            txt = _f(data[i, j], ".2f") if np.isfinite(data[i, j]) else cell.get((frames[i], tracks[j]), {}).get("status", "")
-            ax.text(j, i, txt, ha="center", va="center", fontsize=8,
-                    color="white" if np.isfinite(data[i, j]) and data[i, j] > np.nanmean(data[:, j]) else "black")
-    ax.set_xticks(range(len(tracks)), tracks)
+            if np.isfinite(data[i, j]):
+                txt = _f(data[i, j], ".2f")
+            else:
+                txt = cell.get((frames[i], tracks[j]), {}).get("status", "")
+            r, g, b = rgba[i, j, :3]
+            luminance = 0.2126 * r + 0.7152 * g + 0.0722 * b
+            ax.text(j, i, txt, ha="center", va="center", fontsize=8, color="black" if luminance > 0.45 else "white")
+    labels = []
+    for j, t in enumerate(tracks):
+        col = data[:, j]
+        labels.append(f"{t}\n{np.nanmin(col):.2f}–{np.nanmax(col):.2f} s" if np.isfinite(col).any() else t)
+    ax.set_xticks(range(len(tracks)), labels, fontsize=8)
     ax.set_yticks(range(len(frames)), frames)
-    ax.set_title("Lap time, s (one lap, FPV pilot)")
-    fig.colorbar(im, ax=ax, label="lap time, s")
+    ax.set_title(f"Lap time, s ({laps_label}, FPV pilot); colour per track: dark = fastest of the column")
     _save(fig, path)
     plt.close(fig)
 
@@ -303,6 +322,15 @@ def _claims(cell, frames, tracks, per_frame, traces, track_obj) -> list[str]:
     return out
 
 
+def report_is_current(sweep_dir: str | Path) -> bool:
+    """True if ``report.md`` exists and is newer than ``results.parquet`` (nothing to rebuild)."""
+    sweep = Path(sweep_dir)
+    try:
+        return (sweep / "report.md").stat().st_mtime_ns >= (sweep / "results.parquet").stat().st_mtime_ns
+    except OSError:
+        return False
+
+
 # ---- the report --------------------------------------------------------------------------------------------------------
 
 def build_report(sweep_dir: str | Path) -> Path:
@@ -324,7 +352,9 @@ def build_report(sweep_dir: str | Path) -> Path:
     frames, tracks = _airframe_order(prim), _track_order(prim)
     cell = {(r["airframe"], r["track"]): r for r in prim}
     summaries = {r["run_id"]: _summary(sweep, r["run_id"]) for r in prim}
-    (sweep / "tables").mkdir(exist_ok=True)
+    from ..io import make_dirs
+
+    make_dirs(sweep / "tables")
 
     # per-frame aggregates over the tracks every frame completed (so means compare like with like)
     common = [t for t in tracks if all((a, t) in cell and _ok(cell[(a, t)]) for a in frames)]
@@ -359,7 +389,10 @@ def build_report(sweep_dir: str | Path) -> Path:
     md.append(_md_table(["airframe", "mass g", *tracks, "mean lap s", "mean peak effort V"], head_rows))
     _write_csv(sweep / "tables" / "lap_times.csv", ["airframe", "mass_g", *tracks, "mean_lap_s", "mean_peak_effort_v"],
                head_rows)
-    _fig_heatmap(cell, frames, tracks, sweep / "lap_time_heatmap.png")
+    laps = sorted({r["laps"] for r in prim if r.get("laps")})
+    laps_label = ("one lap" if laps == [1] else f"mean of {laps[0]} laps" if len(laps) == 1
+                  else "mean lap of " + "/".join(map(str, laps)) + " laps")
+    _fig_heatmap(cell, frames, tracks, sweep / "lap_time_heatmap.png", laps_label)
     _fig_shape_wheelbase(per_frame, sweep / "shape_wheelbase.png")
     md += ["", f"Mean over the tracks every frame completed ({', '.join(common) or 'none'}).", "",
            "## Lap time and peak effort by shape and wheelbase", "", "![shape and wheelbase](shape_wheelbase.png)"]

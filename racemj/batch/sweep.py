@@ -29,7 +29,6 @@ import math
 import os
 import re
 import sys
-import tempfile
 import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -73,6 +72,8 @@ class RunSpec:
         gains: gains YAML path, or ``""`` for the model's tuned gains.
         gains_hash: hash of the gains file's bytes (``""`` without one).
         seed: start perturbation seed (0 = nominal start; see :func:`start_offset`).
+        pilot, pilot_hash: pilot parameters YAML path and its hash (``""``: the default pilot).
+        timeout_s: simulated-time limit, s (None: :func:`racemj.sim.runner.default_timeout`).
     """
 
     airframe: str
@@ -85,6 +86,9 @@ class RunSpec:
     gains: str = ""
     gains_hash: str = ""
     seed: int = 0
+    pilot: str = ""
+    pilot_hash: str = ""
+    timeout_s: float | None = None
 
     @property
     def run_id(self) -> str:
@@ -93,8 +97,11 @@ class RunSpec:
         The trailing hash covers the contents of the airframe, track and gains files, so an edited
         file gets a new id (and is flown again) instead of reusing a stale result.
         """
-        config = json.dumps([self.airframe_label, self.airframe_hash, self.track_label, self.track_hash, self.laps,
-                             self.gains_hash, self.seed])
+        config = [self.airframe_label, self.airframe_hash, self.track_label, self.track_hash, self.laps,
+                  self.gains_hash, self.seed]
+        if self.pilot_hash or self.timeout_s is not None:  # only then: the ids of plain runs stay as they were
+            config += [self.pilot_hash, self.timeout_s]
+        config = json.dumps(config)
         parts = [self.airframe_label, self.track_label, f"l{self.laps}", f"s{self.seed}"]
         if self.gains_hash:
             parts.append(f"g{self.gains_hash[:6]}")
@@ -106,6 +113,7 @@ class RunSpec:
         return {"run_id": self.run_id, "airframe": self.airframe_label, "airframe_source": self.airframe,
                 "track": self.track_label, "track_source": self.track, "laps": self.laps,
                 "gains": Path(self.gains).name if self.gains else "", "seed": self.seed,
+                "pilot": Path(self.pilot).name if self.pilot else "", "timeout_s": self.timeout_s,
                 "start_offset_m": start_offset(self.seed).tolist()}
 
 
@@ -132,29 +140,29 @@ def start_offset(seed: int) -> np.ndarray:
     return np.random.default_rng(seed).uniform(-START_OFFSET_M, START_OFFSET_M, 3)
 
 
+def _split(items: Iterable[str]) -> list[str]:
+    """Comma lists split into their parts (an item that is an existing file stays whole)."""
+    out: list[str] = []
+    for item in items:
+        text = str(item)
+        parts = [text] if Path(text).is_file() else text.split(",")
+        out.extend(p.strip() for p in parts if p.strip())
+    return out
+
+
 def select_airframes(items: Iterable[str]) -> list[str]:
     """``all`` → the 15 seed airframes; comma-separated names and YAML paths pass through."""
     out: list[str] = []
-    for item in items:
-        for part in str(item).split(",") if not str(item).endswith((".yaml", ".yml")) else [str(item)]:
-            part = part.strip()
-            if part.lower() == "all":
-                out.extend(seed_airframe_names())
-            elif part:
-                out.append(part)
+    for part in _split(items):
+        out.extend(seed_airframe_names() if part.lower() == "all" else [part])
     return out
 
 
 def select_tracks(items: Iterable[str]) -> list[str]:
     """``all`` → the shipped tracks; comma-separated names and YAML paths pass through."""
     out: list[str] = []
-    for item in items:
-        for part in str(item).split(","):
-            part = part.strip()
-            if part.lower() == "all":
-                out.extend(track_names())
-            elif part:
-                out.append(part)
+    for part in _split(items):
+        out.extend(track_names() if part.lower() == "all" else [part])
     return out
 
 
@@ -165,7 +173,7 @@ def _positive_int(value, flag: str) -> int:
 
 
 def expand_runs(airframes: Sequence[str], tracks: Sequence[str], laps: int = 1, gains_files: Sequence[str] = (),
-                seeds: int = 1) -> list[RunSpec]:
+                seeds: int = 1, pilot: str | None = None, timeout_s: float | None = None) -> list[RunSpec]:
     """All runs of a sweep, in the order airframe × track × gains × seed (duplicates dropped).
 
     Args:
@@ -174,6 +182,8 @@ def expand_runs(airframes: Sequence[str], tracks: Sequence[str], laps: int = 1, 
         laps: laps per run, ≥ 1.
         gains_files: gains YAML files; empty = each model's tuned gains.
         seeds: number of seeds, 0 … seeds−1 (see :func:`start_offset`).
+        pilot: pilot parameters YAML for every run (default: the shipped pilot).
+        timeout_s: simulated-time limit of every run, s, finite and > 0 (default: per track).
 
     Raises:
         RacemjError: unknown airframe or track (the known ones listed), unreadable or invalid gains
@@ -191,14 +201,18 @@ def expand_runs(airframes: Sequence[str], tracks: Sequence[str], laps: int = 1, 
     if not track_items:
         raise RacemjError(f"--tracks: empty selection; give 'all' or names ({', '.join(track_names())})")
     seeds_by_lower = {n.lower(): n for n in seed_airframe_names()}
-    frames = []
+    frames, labels = [], {}
     for name in names:
         path = resolve_airframe(name)  # unknown → error listing the known airframes
         h = _file_hash(path, "--airframes")
         if name.lower() in seeds_by_lower:
             frames.append((seeds_by_lower[name.lower()], seeds_by_lower[name.lower()], h))
-        else:
-            frames.append((str(path), f"{path.stem}-{h[:8]}", h))
+            continue
+        label = user_airframe_label(path)  # the YAML name, as everywhere else
+        if labels.setdefault(label, h) != h:
+            raise RacemjError(f"--airframes: two different airframe files are both named {label!r}; "
+                              "give each its own `name:`")
+        frames.append((str(path), label, h))
     shipped = set(track_names())
     circuits = []
     for item in track_items:
@@ -211,16 +225,35 @@ def expand_runs(airframes: Sequence[str], tracks: Sequence[str], laps: int = 1, 
         for g in gains_files:
             load_gains(g)  # a bad gains file is a user error, not a failed run
             gain_sets.append((str(g), _file_hash(Path(g), "--gains")))
+    pilot_hash = ""
+    if pilot:
+        from ..guidance.params import load_pilot
+
+        load_pilot(pilot)
+        pilot_hash = _file_hash(Path(pilot), "--pilot")
+    if timeout_s is not None and not (isinstance(timeout_s, (int, float)) and math.isfinite(timeout_s)
+                                      and timeout_s > 0):
+        raise RacemjError(f"--timeout = {timeout_s!r}: a time in seconds > 0")
     runs, seen = [], set()
     for a, a_label, a_hash in frames:
         for t, t_label, t_hash in circuits:
             for g, g_hash in gain_sets:
                 for seed in range(seeds):
-                    spec = RunSpec(a, a_label, a_hash, t, t_label, t_hash, laps, g, g_hash, seed)
+                    spec = RunSpec(a, a_label, a_hash, t, t_label, t_hash, laps, g, g_hash, seed,
+                                   str(pilot) if pilot else "", pilot_hash, timeout_s)
                     if spec.run_id not in seen:
                         seen.add(spec.run_id)
                         runs.append(spec)
     return runs
+
+
+def user_airframe_label(path: Path) -> str:
+    """The name a user airframe file goes by in a sweep: its YAML ``name`` (validated; not a seed name)."""
+    from ..vehicle import check_user_name, load_vehicle
+
+    vehicle = load_vehicle(path)  # a bad file is a user error now, not a failed run later
+    check_user_name(vehicle, "--airframes")
+    return vehicle.name
 
 
 # ---- one run (in a worker) -----------------------------------------------------------------------------------------
@@ -244,6 +277,13 @@ def _gains(path: str):
     return load_gains(path) if path else None
 
 
+@functools.lru_cache(maxsize=16)
+def _pilot(path: str):
+    from ..guidance.params import load_pilot
+
+    return load_pilot(path) if path else None
+
+
 def error_summary(spec: RunSpec, exc: BaseException) -> dict:
     """The summary of a run that raised: status ``error`` and the message."""
     return {"airframe": spec.airframe_label, "track": spec.track_label, "laps": spec.laps, "status": "error",
@@ -263,11 +303,13 @@ def compute_run(spec: RunSpec) -> tuple[str, Episode | dict]:
         if spec.seed:
             track = replace(track, start_position_W=track.start_position_W + start_offset(spec.seed))
         gains = _gains(spec.gains)
-        sim = Simulator(vehicle, gains=gains, track=track)
-        episode = fly(vehicle, track, gains=gains, sim=sim)
+        pilot = _pilot(spec.pilot)
+        sim = Simulator(vehicle, gains=gains, track=track, pilot=pilot)
+        episode = fly(vehicle, track, gains=gains, pilot=pilot, sim=sim, timeout_s=spec.timeout_s)
         af = vehicle.airframe
         run = spec.meta() | {"shape": af.shape, "wheelbase_front_mm": af.wheelbase_front * 1e3,
-                             "wheelbase_rear_mm": af.wheelbase_rear * 1e3, "mass_g": sim.geometry.mass * 1e3}
+                             "wheelbase_rear_mm": af.wheelbase_rear * 1e3, "mass_g": sim.geometry.mass * 1e3,
+                             "trace_rows": int(episode.trace.shape[0])}
         result = replace(episode.result, extra={**episode.result.extra, "run": run})
         return "ok", Episode(result=result, trace=episode.trace, columns=episode.columns)
     except Exception as exc:  # a failed run is a result; KeyboardInterrupt goes on up
@@ -291,7 +333,7 @@ def load_summary(out_dir: Path, spec: RunSpec) -> tuple[dict | None, str | None]
     """``(summary, None)`` for a valid finished run, ``(None, reason)`` for a corrupt one, ``(None, None)`` if absent.
 
     Valid = parseable JSON naming this run, with a known exit status other than ``error``, and
-    (for a run that produced one) its trace on disk.
+    its trace on disk, readable, with the number of rows the summary records.
     """
     path = run_dir(out_dir, spec) / "summary.json"
     if not path.exists():
@@ -309,8 +351,18 @@ def load_summary(out_dir: Path, spec: RunSpec) -> tuple[dict | None, str | None]
         return None, None  # a failed run is tried again, silently
     if status not in STATUSES:
         return None, f"{path}: status {status!r} is not one of {', '.join(STATUSES)}"
-    if not (path.parent / "trace.parquet").is_file():
+    trace = path.parent / "trace.parquet"
+    if not trace.is_file():
         return None, f"{path}: its trace.parquet is missing"
+    from ..results import trace_rows
+
+    try:
+        rows = trace_rows(trace)
+    except RacemjError as exc:
+        return None, str(exc)
+    want = summary["run"].get("trace_rows")
+    if want is not None and rows != want:
+        return None, f"{trace}: {rows} rows, its summary says {want}"
     return summary, None
 
 
@@ -331,9 +383,9 @@ def store(out_dir: Path, spec: RunSpec, outcome: tuple[str, Episode | dict]) -> 
 
 def _clean_stale(folder: Path) -> None:
     """Remove temporary files a killed sweep left behind."""
-    if folder.is_dir():
-        for tmp in folder.glob(".*.tmp"):
-            tmp.unlink(missing_ok=True)
+    from ..io import remove_stale_tmp
+
+    remove_stale_tmp(folder)
 
 
 # ---- the combined table --------------------------------------------------------------------------------------------
@@ -373,21 +425,11 @@ def summary_row(summary: dict) -> dict:
     return row
 
 
-def _atomic(path: Path, write: Callable[[str], None]) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def write_table(rows: list[dict], out_dir: Path) -> tuple[Path, Path]:
     """Write ``results.csv`` and ``results.parquet`` (columns :data:`TABLE_COLUMNS`) atomically."""
     import pyarrow as pa
-    import pyarrow.parquet as pq
+
+    from ..io import write_parquet, write_text
 
     out_dir = Path(out_dir)
     buf = io.StringIO()
@@ -396,21 +438,43 @@ def write_table(rows: list[dict], out_dir: Path) -> tuple[Path, Path]:
     for row in rows:
         writer.writerow({k: ("" if v is None else repr(v) if isinstance(v, float) else v) for k, v in row.items()})
     csv_path, pq_path = out_dir / "results.csv", out_dir / "results.parquet"
-    _atomic(csv_path, lambda tmp: Path(tmp).write_text(buf.getvalue()))
+    if _unchanged(csv_path, pq_path, buf.getvalue()):
+        return csv_path, pq_path  # a no-op re-run leaves the table (and so the report) as it is
+    write_text(csv_path, buf.getvalue())
     schema = pa.schema([(k, getattr(pa, t)()) for k, t in TABLE_COLUMNS.items()])
     table = pa.table({k: [r[k] for r in rows] for k in TABLE_COLUMNS}, schema=schema)
-    _atomic(pq_path, lambda tmp: pq.write_table(table, tmp))
+    write_parquet(pq_path, table)
     return csv_path, pq_path
+
+
+def _unchanged(csv_path: Path, pq_path: Path, text: str) -> bool:
+    """The table on disk already holds exactly these rows (and its Parquet twin is readable)."""
+    try:
+        if csv_path.read_text() != text:
+            return False
+        import pyarrow.parquet as pq
+
+        pq.read_metadata(pq_path)
+        return True
+    except Exception:  # noqa: BLE001 - missing, unreadable or corrupt: write it again
+        return False
 
 
 def read_table(out_dir: Path) -> list[dict]:
     """The combined table of a sweep folder as a list of rows (from ``results.parquet``)."""
     import pyarrow.parquet as pq
 
+    import pyarrow as pa
+
     path = Path(out_dir) / "results.parquet"
     if not path.is_file():
         raise RacemjError(f"{Path(out_dir)}: no results.parquet (run `racemj sweep --out {out_dir}` first)")
-    return pq.read_table(path).to_pylist()
+    try:
+        return pq.read_table(path).to_pylist()
+    except (OSError, pa.ArrowException) as exc:
+        first = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+        raise RacemjError(f"{path}: not a readable results table ({first}); run the same `racemj sweep` again "
+                          "to rebuild it from the runs") from None
 
 
 # ---- the sweep -----------------------------------------------------------------------------------------------------

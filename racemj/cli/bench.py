@@ -28,10 +28,13 @@ def register(sub) -> None:
                                    "the wall time of one lap with no observer, a no-op observer and a rerun "
                                    "recording (what logging costs, and that it costs nothing when off); "
                                    "--sweep adds the wall time of the full 15 × 5 sweep.")
-    p.add_argument("--airframe", default="SY250")
-    p.add_argument("--track", default="square")
-    p.add_argument("--steps", type=int, default=200_000)
+    from .common import positive_int
+
+    p.add_argument("--airframe", default="SY250", metavar="AIRFRAME", help="airframe to step and fly (default SY250)")
+    p.add_argument("--track", default="square", metavar="TRACK", help="track of the one-lap timings (default square)")
+    p.add_argument("--steps", type=positive_int, default=200_000, metavar="N",
+                   help="physics steps per step-rate measurement (default 200000)")
     p.add_argument("--sweep", action="store_true", help="also time the full 15 airframes × 5 tracks sweep")
     p.add_argument("--no-observers", action="store_true", help="skip the one-lap observer-cost measurement")
-    p.add_argument("--json", action="store_true")
+    p.add_argument("--json", action="store_true", help="print the results as JSON")
     p.set_defaults(func=cmd_bench)

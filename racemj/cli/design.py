@@ -17,12 +17,14 @@ Exit status 0 when every loop of every airframe passes, 1 when some loop misses,
 
 def register(subparsers) -> None:
     p = subparsers.add_parser("design", help="tune and check the control loops of an airframe", description=_HELP)
-    p.add_argument("name", nargs="?", help="seed airframe name (e.g. SY250) or airframe YAML file")
+    p.add_argument("name", nargs="?", metavar="AIRFRAME", help="seed airframe name (e.g. SY250) or airframe YAML file")
     p.add_argument("--all", action="store_true", help="design all 15 seed airframes")
     p.add_argument("--json", action="store_true", help="print the results as JSON instead of tables")
     p.add_argument("--plots", metavar="DIR", help="write Bode, root-locus and step plots (PNG) per loop into DIR")
-    p.add_argument("--save", action="store_true", help="write the tuned gains to models/<NAME>/gains.yaml")
+    p.add_argument("--save", action="store_true",
+                   help="write the tuned gains to models/<NAME>/gains.yaml (a user airframe: ./models/<NAME>/)")
     p.add_argument("--requirements", metavar="FILE", help="requirements YAML overriding the defaults")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar on stderr")
     p.set_defaults(func=run)
 
 
@@ -68,23 +70,46 @@ def run(args) -> int:
     from ..errors import RacemjError
     from ..vehicle import load_vehicle
 
+    import sys
+
+    from tqdm import tqdm
+
+    from ..paths import seed_models_dir, user_models_dir
+    from ..vehicle import check_user_name
+
     if args.all == bool(args.name):
-        raise RacemjError("design: give an airframe NAME or --all (not both)")
+        raise RacemjError("design: give an airframe AIRFRAME or --all (not both)")
     names = list(seed_airframe_names()) if args.all else [args.name]
     req = load_requirements(args.requirements)
+    vehicles = [load_vehicle(name) for name in names]
+    roots = {}
+    for v in vehicles:
+        if args.save:
+            if not v.is_seed:
+                check_user_name(v, "--save")
+            roots[v.name] = seed_models_dir("design --save") if v.is_seed else user_models_dir(None, "--save")
+    if args.plots:
+        from ..io import probe_dir
+
+        probe_dir(args.plots, "--plots")
     results = []
-    for name in names:
-        vehicle = load_vehicle(name)
+    bar = tqdm(vehicles, desc="design", unit="airframe", file=sys.stderr, disable=args.quiet or len(vehicles) < 2,
+               leave=False, dynamic_ncols=True)
+    for vehicle in bar:
+        bar.set_postfix_str(vehicle.name)
+        if not args.quiet and len(vehicles) == 1:
+            print(f"racemj: designing {vehicle.name}'s loops (rate, attitude, x-y, altitude): about 10 s",
+                  file=sys.stderr, flush=True)
         result = design_airframe(vehicle, req)
         results.append(result)
         if args.save:
-            path = save_tuned_gains(vehicle, result)
+            path = save_tuned_gains(vehicle, result, models_dir=roots[vehicle.name])
             if not args.json:
-                print(f"wrote {path}")
+                tqdm.write(f"wrote {path}")
         if args.plots:
             write_design_plots(result, args.plots)
         if not args.json:
-            print(format_table(result))
+            tqdm.write(format_table(result))
     if args.json:
         out = results[0].as_dict() if len(results) == 1 else {r.airframe: r.as_dict() for r in results}
         print(json.dumps(out, indent=2))

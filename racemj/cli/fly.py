@@ -6,24 +6,15 @@ import json
 from pathlib import Path
 
 from ..errors import RacemjError
+from .common import add_quiet, add_run_flags
 
 DEFAULT_AIRFRAME = "SY250"
 DEFAULT_TRACK = "square"
 
 
-def _laps(value: str) -> int:
-    try:
-        n = int(value)
-    except ValueError:
-        n = 0
-    if n < 1:
-        raise RacemjError(f"--laps = {value!r}: an integer >= 1")
-    return n
-
-
 def format_result(result) -> str:
     """The lap/split table and the effort and thrust tables (the paper's Tables 12–14) as text."""
-    from .airframes import _table
+    from .common import table as _table
 
     r = result
     lines = [f"{r.airframe} on {r.track}: {r.status.name.lower()} after {r.sim_time_s:.2f} s simulated"]
@@ -42,30 +33,82 @@ def format_result(result) -> str:
     return "\n".join(lines)
 
 
-def cmd_fly(args) -> int:
+def _check_connect(addr: str) -> None:
+    """``--connect``: a rerun gRPC URL whose viewer answers within 2 s (before flying, not after)."""
+    import socket
+    from urllib.parse import urlsplit
+
+    schemes = ("rerun", "rerun+http", "rerun+https")
+    url = urlsplit(addr)
+    if url.scheme not in schemes or not url.hostname:
+        raise RacemjError(f"--connect = {addr!r}: a rerun viewer URL such as rerun+http://127.0.0.1:9876/proxy "
+                          f"(scheme one of {', '.join(s + '://' for s in schemes)})")
+    try:
+        port = url.port or 9876
+    except ValueError:
+        raise RacemjError(f"--connect = {addr!r}: the port is not a number from 1 to 65535") from None
+    try:
+        socket.create_connection((url.hostname, port), timeout=2.0).close()
+    except OSError as exc:
+        raise RacemjError(f"--connect = {addr!r}: no rerun viewer answers at {url.hostname}:{port} within 2 s "
+                          f"({exc.strerror or exc}); start one with `rerun`, or record with --save FILE.rrd") from None
+
+
+def _check_display() -> None:
+    """``--rerun`` spawns a viewer window: refuse at once on a machine with no screen."""
+    import os
+    import sys
+
+    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise RacemjError("--rerun: no display here (DISPLAY and WAYLAND_DISPLAY are unset) to open the rerun "
+                          "viewer on; use --save FILE.rrd and `racemj replay FILE.rrd` where there is a screen, or "
+                          "--connect rerun+http://HOST:9876/proxy to a viewer elsewhere")
+
+
+def load_run_inputs(args):
+    """Vehicle, track (with ``--laps``), gains and pilot of the run flags (each error names its file)."""
     from ..control.gains import load_gains
     from ..guidance.params import load_pilot
-    from ..results import check_output_dir, save_episode
-    from ..sim.runner import ExitStatus, fly
     from ..tracks import load_track
     from ..vehicle import load_vehicle
 
     vehicle = load_vehicle(args.airframe)
     track = load_track(args.track)
     if args.laps is not None:
-        track = track.with_laps(_laps(args.laps))
+        track = track.with_laps(args.laps)
     gains = load_gains(args.gains) if args.gains else None
     pilot = load_pilot(args.pilot) if args.pilot else None
-    out = check_output_dir(args.out or Path("runs") / f"{vehicle.name}-{track.name}")
-    observers = []
-    if args.rerun or args.save or args.connect:
-        from ..viz.rerun_log import RerunObserver
+    return vehicle, track, gains, pilot
 
-        if args.save:
-            check_output_dir(Path(args.save).parent or ".", "--save")
-        observers.append(RerunObserver(save=Path(args.save) if args.save else None, spawn=args.rerun and not args.connect,
-                                       connect=args.connect))
-    episode = fly(vehicle, track, gains=gains, pilot=pilot, timeout_s=args.timeout, observers=tuple(observers))
+
+def cmd_fly(args) -> int:
+    import contextlib
+
+    from ..io import atomic_path, check_output_file
+    from ..results import check_output_dir, save_episode
+    from .progress import FlightProgress
+
+    if args.connect:
+        _check_connect(args.connect)
+    if args.rerun and not args.connect:
+        _check_display()
+    vehicle, track, gains, pilot = load_run_inputs(args)
+    out = check_output_dir(args.out or Path("runs") / f"{vehicle.name}-{track.name}")
+    if args.save:
+        check_output_file(args.save, "--save", (".rrd",))
+    from ..sim.runner import ExitStatus, default_timeout, fly
+    from .progress import compile_notice
+
+    compile_notice(args.quiet)
+    timeout = args.timeout if args.timeout is not None else default_timeout(track)
+    observers = [FlightProgress(timeout, disable=args.quiet or args.json)]
+    with contextlib.ExitStack() as stack:
+        rrd = stack.enter_context(atomic_path(args.save, "--save")) if args.save else None
+        if args.rerun or args.save or args.connect:
+            from ..viz.rerun_log import RerunObserver
+
+            observers.append(RerunObserver(save=rrd, spawn=args.rerun and not args.connect, connect=args.connect))
+        episode = fly(vehicle, track, gains=gains, pilot=pilot, timeout_s=timeout, observers=tuple(observers))
     paths = save_episode(episode, out)
     if args.plot:
         from ..viz.plots import plot_effort_thrust, plot_lap_top_view
@@ -82,25 +125,31 @@ def cmd_fly(args) -> int:
 
 def cmd_tracks(args) -> int:
     from ..tracks import load_track, track_names
-    from .airframes import _table
+    from .common import table as _table
 
     rows = []
     for name in track_names():
         t = load_track(name)
         rows.append([t.name, f"{t.length:.1f}", str(len(t.waypoints_W)), str(len(t.gates)), str(t.laps), t.description])
-    print(_table(rows, ["track", "length m", "waypoints", "gates", "laps", "description"]))
+    print(_table(rows, ["track", "length m", "waypoints", "gates", "laps", "description"], left_last=True))
     return 0
 
 
 def cmd_track(args) -> int:
-    from ..tracks import load_track, plot_track
+    from ..tracks import load_track
 
+    if args.plot:
+        from ..io import check_output_file
+
+        check_output_file(args.plot, "--plot", (".png",))
     t = load_track(args.name)
     print(f"{t.name}: {t.description}")
     for k, (p, seg) in enumerate(zip(t.waypoints_W, t.segment_lengths)):
         print(f"  waypoint {k + 1}: ({p[0]:.2f}, {p[1]:.2f}, {p[2]:.2f}) m, leg to next {seg:.2f} m")
     print(f"  length {t.length:.1f} m, {len(t.gates)} gates, {t.laps} lap(s)")
     if args.plot:
+        from ..tracks import plot_track
+
         plot_track(t, args.plot)
         print(f"wrote {args.plot}")
     return 0
@@ -114,16 +163,14 @@ def register(sub) -> None:
                    help=f"seed airframe name or YAML file (default {DEFAULT_AIRFRAME})")
     p.add_argument("track", nargs="?", default=DEFAULT_TRACK, metavar="TRACK",
                    help=f"track name or YAML file (default {DEFAULT_TRACK})")
-    p.add_argument("--laps", metavar="N", help="laps to fly (default: the track file's)")
+    add_run_flags(p)
     p.add_argument("--out", metavar="DIR", help="output folder (default runs/<AIRFRAME>-<TRACK>)")
-    p.add_argument("--json", action="store_true", help="print the summary as JSON")
-    p.add_argument("--plot", action="store_true", help="write top_view.png and effort_thrust.png")
-    p.add_argument("--gains", metavar="F.yaml", help="controller gains (default: the model's tuned gains)")
-    p.add_argument("--pilot", metavar="F.yaml", help="pilot parameters (default: racemj/guidance/default_pilot.yaml)")
-    p.add_argument("--timeout", type=float, metavar="S", help="simulated-time limit, s")
-    p.add_argument("--rerun", action="store_true", help="stream to a rerun viewer (spawned)")
-    p.add_argument("--connect", metavar="ADDR", help="stream to a running rerun viewer at ADDR")
-    p.add_argument("--save", metavar="F.rrd", help="write a rerun recording for replay")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON (stdout holds nothing else)")
+    p.add_argument("--plot", action="store_true", help="write top_view.png and effort_thrust.png into the output folder")
+    p.add_argument("--rerun", action="store_true", help="stream to a rerun viewer (spawned; needs a display)")
+    p.add_argument("--connect", metavar="ADDR", help="stream to a running rerun viewer, e.g. rerun+http://127.0.0.1:9876/proxy")
+    p.add_argument("--save", metavar="FILE", help="write a rerun recording (.rrd) for `racemj replay`")
+    add_quiet(p)
     p.set_defaults(func=cmd_fly)
 
     p = sub.add_parser("tracks", help="list the shipped tracks", description="List the tracks in tracks/.")
@@ -131,6 +178,6 @@ def register(sub) -> None:
 
     p = sub.add_parser("track", help="describe a track and draw its top view",
                        description="Print a track's waypoints and leg lengths; --plot draws the top view.")
-    p.add_argument("name", metavar="NAME|FILE")
-    p.add_argument("--plot", metavar="F.png", help="write the top view")
+    p.add_argument("name", metavar="TRACK", help="shipped track name or track YAML file")
+    p.add_argument("--plot", metavar="FILE", help="write the top view (.png)")
     p.set_defaults(func=cmd_track)

@@ -6,28 +6,36 @@ import math
 from pathlib import Path
 
 from ..errors import RacemjError
+from .common import add_quiet, add_run_flags
+
+CAMERAS = ("fpv", "chase", "top", "overview")  # = racemj.render.CAMERAS (not imported: --help stays fast)
 
 
 def register(subparsers) -> None:
     p = subparsers.add_parser("render", help="render a lap offscreen to MP4 (FPV, chase or top camera)",
                               description="Fly AIRFRAME around TRACK and render the lap offscreen (EGL, OSMesa "
                                           "fallback) to an H.264 MP4, with an FPV-style OSD.")
-    p.add_argument("airframe", metavar="AIRFRAME", help="seed airframe name or airframe YAML")
-    p.add_argument("track", metavar="TRACK", help="shipped track name or track YAML")
-    p.add_argument("-o", "--output", required=True, metavar="FILE.mp4", help="video file to write")
-    p.add_argument("--camera", default="fpv", help="fpv | chase | top (default fpv)")
-    p.add_argument("--size", default="640x360", metavar="WxH", help="frame size in pixels, even (default 640x360)")
-    p.add_argument("--fps", default="30", metavar="N", help="frames per second of simulated time (default 30)")
+    p.add_argument("airframe", metavar="AIRFRAME", help="seed airframe name or airframe YAML file")
+    p.add_argument("track", metavar="TRACK", help="shipped track name or track YAML file")
+    p.add_argument("-o", "--output", required=True, metavar="FILE", help="video file to write (.mp4)")
+    p.add_argument("--camera", default="fpv", choices=CAMERAS,
+                   help="fpv (nose), chase (behind), top (above the drone, following it) or overview (the whole "
+                        "track); default fpv")
+    p.add_argument("--size", default="640x360", metavar="WxH",
+                   help="frame size in pixels, even, 64x48 to 1920x1080 (default 640x360)")
+    p.add_argument("--fps", default="30", metavar="N", help="frames per second of simulated time, 1-240 (default 30)")
     p.add_argument("--no-osd", action="store_true", help="no speed / lap clock / battery overlay")
-    p.add_argument("--still", metavar="F.png", help="also write one frame as PNG (mid-run unless --still-time)")
+    p.add_argument("--still", metavar="FILE", help="also write one frame as PNG (mid-run unless --still-time)")
     p.add_argument("--still-time", metavar="S", help="simulated time of the --still frame, s (>= 0; the first "
                                                      "frame at or after it; the last frame if the run ends first)")
     p.add_argument("--duration", metavar="S", help="stop after S seconds of simulated time")
+    add_run_flags(p)
+    add_quiet(p)
     p.set_defaults(func=_render)
 
     r = subparsers.add_parser("replay", help="open a saved rerun recording (.rrd) in the viewer",
                               description="Open FILE.rrd (written by `racemj fly --save`) in the rerun viewer.")
-    r.add_argument("file", metavar="FILE.rrd")
+    r.add_argument("file", metavar="FILE", help="a recording (.rrd) written by `racemj fly --save`")
     r.set_defaults(func=_replay)
 
 
@@ -52,22 +60,23 @@ def _time(text, flag: str) -> float:
 
 
 def _render(args) -> int:
-    from ..render import CAMERAS, render_lap
+    from ..render import render_lap
     from ..render.video import parse_size
-    from ..tracks import load_track
-    from ..vehicle import load_vehicle
+    from .fly import load_run_inputs
+    from .progress import FlightProgress, compile_notice
 
-    if args.camera not in CAMERAS:
-        raise RacemjError(f"--camera {args.camera!r}: unknown camera; allowed: {', '.join(CAMERAS)}")
     size = parse_size(args.size, "--size")
     fps = _number(args.fps, "--fps")
     duration = _number(args.duration, "--duration") if args.duration is not None else None
     still_time = _time(args.still_time, "--still-time") if args.still_time is not None else None
     if still_time is not None and args.still is None:
         raise RacemjError(f"--still-time {args.still_time}: needs --still F.png (the file to write the frame to)")
-    result = render_lap(load_vehicle(args.airframe), load_track(args.track), Path(args.output), camera=args.camera,
-                        size=size, fps=fps, osd=not args.no_osd, duration_s=duration, still_path=args.still,
-                        still_time_s=still_time)
+    vehicle, track, gains, pilot = load_run_inputs(args)
+    compile_notice(args.quiet)
+    progress = FlightProgress(args.timeout, disable=args.quiet, desc="render")
+    result = render_lap(vehicle, track, Path(args.output), camera=args.camera, size=size, fps=fps,
+                        osd=not args.no_osd, duration_s=duration, still_path=args.still, still_time_s=still_time,
+                        pilot=pilot, gains=gains, timeout_s=args.timeout, progress=progress)
     print(f"wrote {result.path}: {result.frames} frames at {result.fps:g} fps ({result.sim_time_s:.2f} s simulated)"
           + (f"; still {result.still_path} at t = {result.still_time_s:.2f} s" if result.still_time_s is not None
              else ""))

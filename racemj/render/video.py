@@ -10,6 +10,7 @@ from the traced rotor speeds, puts that state into a separate ``MjData`` and ren
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 from dataclasses import dataclass
@@ -21,7 +22,11 @@ import numpy as np
 from ..errors import RacemjError
 from ..sim.layout import T_COL
 
-CAMERAS = ("fpv", "chase", "top")
+CAMERAS = ("fpv", "chase", "top", "overview")
+"""``top`` follows the drone from :data:`TOP_HEIGHT_M` above, north up; ``overview`` is fixed over the whole track."""
+TOP_HEIGHT_M = 14.0
+MIN_SIZE = (64, 48)
+"""Smallest frame, px: below it the OSD cannot be read and the picture shows nothing."""
 POLE_RGBA = (1.0, 0.45, 0.0, 1.0)
 """Poles and gate bars: racing orange, far from the sky's blue and the floor's green."""
 TRACE_HZ = 100.0
@@ -77,7 +82,10 @@ def world_model(vehicle, track) -> mujoco.MjModel:
     extent = 0.5 * float(max(hi[0] - lo[0], hi[1] - lo[1])) + 4.0
     fovy = 50.0
     height = extent / math.tan(math.radians(fovy / 2))
-    wb.add_camera(name="top", pos=[centre[0], centre[1], height], quat=[1, 0, 0, 0], fovy=fovy)
+    wb.add_camera(name="overview", pos=[centre[0], centre[1], height], quat=[1, 0, 0, 0], fovy=fovy)
+    frame = spec.body("frame")
+    frame.add_camera(name="top", pos=[0, 0, TOP_HEIGHT_M], quat=[1, 0, 0, 0], fovy=fovy,
+                     mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACK)  # moves with the drone, does not turn with it
     return spec.compile()
 
 
@@ -249,25 +257,25 @@ def _check_size(size, flag: str = "size") -> None:
         w, h = (int(x) for x in size)
     except (TypeError, ValueError):
         raise RacemjError(f"{flag} {size!r}: expected (width, height) in pixels") from None
-    if w <= 0 or h <= 0 or w % 2 or h % 2 or w > 1920 or h > 1080:
-        raise RacemjError(f"{flag} {w}x{h}: width and height must be positive, even and at most 1920x1080")
+    if w < MIN_SIZE[0] or h < MIN_SIZE[1] or w % 2 or h % 2 or w > 1920 or h > 1080:
+        raise RacemjError(f"{flag} {w}x{h}: width and height must be even, from {MIN_SIZE[0]}x{MIN_SIZE[1]} "
+                          "to 1920x1080")
 
 
 def _check_out(path: Path, flag: str, suffixes: tuple[str, ...]) -> None:
-    if path.suffix.lower() not in suffixes:
-        raise RacemjError(f"{flag} {path}: expected a file ending in {' or '.join(suffixes)}")
-    parent = path.parent if str(path.parent) else Path(".")
-    if path.is_dir() or not parent.is_dir() or not os.access(parent, os.W_OK):
-        raise RacemjError(f"{flag} {path}: cannot write there (missing or read-only folder, or a folder)")
+    from ..io import check_output_file
+
+    check_output_file(path, flag, suffixes)
 
 
 def render_lap(vehicle, track, out_path, camera: str = "fpv", size=(640, 360), fps: float = 30, osd: bool = True,
                duration_s: float | None = None, still_path=None, still_time_s: float | None = None,
-               pilot=None, gains=None) -> RenderResult:
+               pilot=None, gains=None, timeout_s: float | None = None, progress=None) -> RenderResult:
     """Fly ``track`` with ``vehicle`` and write an MP4 (H.264, yuv420p) seen from ``camera``.
 
     Args:
-        camera: ``fpv`` (nose camera), ``chase`` (behind the drone) or ``top`` (over the track).
+        camera: ``fpv`` (nose camera), ``chase`` (behind the drone), ``top`` (above the drone, following
+            it) or ``overview`` (fixed over the whole track).
         size: (width, height) in pixels, even.
         fps: frame rate; frames are rendered at exactly ``k / fps`` of simulated time.
         osd: draw speed, lap clock and battery voltage over the frames.
@@ -275,6 +283,12 @@ def render_lap(vehicle, track, out_path, camera: str = "fpv", size=(640, 360), f
         still_path: also write one frame as PNG: the first frame at or after ``still_time_s``
             (default mid-run; the last frame if the run ends before it).
         still_time_s: simulated time of the still, s, >= 0 (and < ``duration_s`` if given).
+        pilot, gains: as :func:`racemj.sim.runner.fly`.
+        timeout_s: simulated-time limit, s (default: the runner's; ``duration_s`` if shorter).
+        progress: an extra observer (a progress bar) called after each rendered chunk.
+
+    The MP4 is written under a temporary name in its folder and renamed when complete: an
+    interrupted or failed render leaves the previous file (if any) as it was.
     """
     import imageio.v2 as imageio
 
@@ -305,22 +319,49 @@ def render_lap(vehicle, track, out_path, camera: str = "fpv", size=(640, 360), f
     n_max = round(duration_s * fps) if duration_s is not None else None
     if still_path is not None and still_time_s is None:
         still_time_s = 0.5 * (duration_s if duration_s is not None else _expected_time(track))
-    writer = imageio.get_writer(str(out_path), format="FFMPEG", mode="I", fps=fps, codec="libx264",
-                                pixelformat="yuv420p", macro_block_size=2, ffmpeg_log_level="error")
-    obs = _FrameObserver(model, renderer, camera, float(fps), n_max, osd, writer,
-                         vehicle.propulsion.battery.cells, still_time_s)
-    try:
-        episode = fly(vehicle, track, sim=sim, timeout_s=timeout, trace_hz=TRACE_HZ, chunk_s=0.25, observers=(obs,))
-    finally:
-        writer.close()
-        renderer.close()
+    from ..io import atomic_path, write_with
+
+    if timeout_s is not None:
+        timeout = min(timeout, timeout_s)
+    with atomic_path(out_path, "-o") as tmp:  # the video appears under its name only when complete
+        writer = _open_writer(imageio, tmp, fps)
+        obs = _FrameObserver(model, renderer, camera, float(fps), n_max, osd, writer,
+                             vehicle.propulsion.battery.cells, still_time_s)
+        observers = (obs,) if progress is None else (obs, progress)
+        try:
+            episode = fly(vehicle, track, sim=sim, timeout_s=timeout, trace_hz=TRACE_HZ, chunk_s=0.25,
+                          observers=observers)
+        except BaseException:
+            with contextlib.suppress(Exception):
+                writer.close()
+            raise
+        finally:
+            renderer.close()
+        _close_writer(writer, out_path)
     still_t = None
     if still_path is not None:
         still, still_t = (obs.still, obs.still_t) if obs.still is not None else (obs.last_frame, obs.last_t)
         if still is not None:
-            imageio.imwrite(str(still_path), still)
+            write_with(still_path, lambda p: imageio.imwrite(str(p), still, format="png"), "--still")
     return RenderResult(frames=obs.frames, path=out_path, still_path=still_path,
                         sim_time_s=episode.result.sim_time_s, fps=float(fps), still_time_s=still_t)
+
+
+def _open_writer(imageio, path: Path, fps: float):
+    try:
+        return imageio.get_writer(str(path), format="FFMPEG", mode="I", fps=fps, codec="libx264",
+                                  pixelformat="yuv420p", macro_block_size=2, ffmpeg_log_level="quiet")
+    except (RuntimeError, OSError) as exc:  # no ffmpeg binary
+        raise RacemjError(f"render: cannot start ffmpeg ({str(exc).splitlines()[0] if str(exc) else exc}); "
+                          "install it with `pip install imageio-ffmpeg` (or your system's ffmpeg)") from None
+
+
+def _close_writer(writer, path: Path) -> None:
+    try:
+        writer.close()
+    except OSError as exc:  # ffmpeg died: disk full, killed
+        raise RacemjError(f"-o {path}: ffmpeg could not finish the video ({str(exc).splitlines()[0]}); "
+                          "check the free disk space") from None
 
 
 def _expected_time(track) -> float:
