@@ -275,11 +275,11 @@ def precise_xml(spec: mujoco.MjSpec) -> str:
 
 def write_model(spec: mujoco.MjSpec, out_dir: Path, name: str) -> tuple[Path, Path]:
     """Write ``drone.xml`` and ``scene.xml`` into ``out_dir`` atomically; returns their paths."""
-    out_dir.mkdir(parents=True, exist_ok=True)
+    from .io import make_dirs, write_text
+
+    make_dirs(out_dir, "--out")
     xml = f"<!-- {HEADER.format(name=name)} -->\n" + precise_xml(spec)
     files = {out_dir / "drone.xml": xml, out_dir / "scene.xml": scene_spec_xml("drone.xml", name)}
     for path, text in files.items():
-        tmp = path.with_suffix(path.suffix + ".tmp")
-        tmp.write_text(text)
-        tmp.replace(path)
+        write_text(path, text, "--out")
     return out_dir / "drone.xml", out_dir / "scene.xml"

@@ -492,57 +492,102 @@ def save_tuned_gains(vehicle, result: DesignResult, models_dir=None):
     return path
 
 
+_LOOP_UNITS = {"rate": ("rad/s", "N·m"), "att": ("rad", "rad/s"), "pos": ("m", "m/s²"), "alt": ("m", "m/s²")}
+"""Reference and controller-output units per loop family (the prefix of the loop name)."""
+
+
+def _loop_units(name: str) -> tuple[str, str]:
+    return next((u for k, u in _LOOP_UNITS.items() if name.startswith(k)), ("", ""))
+
+
 def write_design_plots(result: DesignResult, out_dir) -> list:
-    """Bode, root-locus and step plots per loop as PNG into ``out_dir``; returns the paths written."""
+    """Bode (dB, with the gain and phase margins marked), root-locus and step plots per loop as PNG
+    into ``out_dir`` (written atomically); returns the paths written.
+
+    Matplotlib's object API on the Agg canvas (no pyplot state, no backend switch); python-control
+    computes the responses only, so its plotting warnings never appear.
+    """
+    import warnings
     from pathlib import Path
 
     import control
-    import matplotlib
+    from matplotlib.figure import Figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from ..io import make_dirs, save_figure
 
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    out = make_dirs(Path(out_dir), "--plots")
     paths = []
+    omega = np.logspace(-1, np.log10(2000.0), 600)
     for name, d in result.loops.items():
         stem = f"{result.airframe}_{name}"
-        fig = plt.figure(figsize=(7, 6))
-        control.bode_plot(d.open_loop, omega_limits=(0.1, 2000.0), display_margins=True)
-        plt.suptitle(f"{result.airframe} {name}: open loop L = C P")
-        p = out / f"{stem}_bode.png"
-        plt.savefig(p, dpi=90)
-        plt.close("all")
-        paths.append(p)
+        ref_unit, _ = _loop_units(name)
+        title = f"{result.airframe} {name} loop"
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            fr = control.frequency_response(d.open_loop, omega)
+            gm, pm, _sm, w_pc, w_gc, _wms = control.stability_margins(d.open_loop)
+            rl = control.root_locus_map(d.open_loop)
+            poles = control.poles(d.closed_loop)
+            t_end = max(4.0 * (d.metrics["settling_time_s"] if math.isfinite(d.metrics["settling_time_s"]) else 1.0),
+                        0.05)
+            resp = control.step_response(d.closed_loop, np.linspace(0.0, t_end, 800))
+        mag_db = 20 * np.log10(np.maximum(np.squeeze(fr.magnitude), 1e-300))
+        phase_deg = np.degrees(np.unwrap(np.squeeze(fr.phase)))
 
-        fig = plt.figure(figsize=(6, 6))
-        control.root_locus_plot(d.open_loop, grid=False)
-        poles = control.poles(d.closed_loop)
-        plt.plot(np.real(poles), np.imag(poles), "r*", label="closed-loop poles")
+        fig = Figure(figsize=(7.5, 6.5), layout="constrained")
+        ax_m, ax_p = fig.subplots(2, 1, sharex=True)
+        ax_m.semilogx(omega, mag_db)
+        ax_m.axhline(0.0, color="k", lw=0.6)
+        ax_p.semilogx(omega, phase_deg)
+        ax_p.axhline(-180.0, color="k", lw=0.6)
+        gm_db = 20 * np.log10(gm) if np.isfinite(gm) and gm > 0 else math.inf
+        if math.isfinite(gm_db) and np.isfinite(w_pc):
+            ax_m.vlines(w_pc, -gm_db, 0.0, color="tab:red", lw=2, label=f"gain margin {gm_db:.1f} dB at {w_pc:.3g} rad/s")
+            ax_p.axvline(w_pc, color="tab:red", lw=0.6, ls=":")
+        if np.isfinite(pm) and np.isfinite(w_gc):
+            ax_p.vlines(w_gc, -180.0, -180.0 + pm, color="tab:green", lw=2,
+                        label=f"phase margin {pm:.1f}° at {w_gc:.3g} rad/s")
+            ax_m.axvline(w_gc, color="tab:green", lw=0.6, ls=":")
+        ax_m.set_ylabel("|L(jω)| (dB)")
+        ax_p.set_ylabel("∠L(jω) (deg)")
+        ax_p.set_xlabel("frequency ω (rad/s)")
+        for ax in (ax_m, ax_p):
+            ax.grid(True, which="both", alpha=0.3)
+            if ax.get_legend_handles_labels()[0]:
+                ax.legend(fontsize=8, loc="lower left")
+        ax_m.set_title(f"{title}: open loop L = C·P (Bode)")
+        paths.append(save_figure(fig, out / f"{stem}_bode.png", "--plots", dpi=90))
+
+        fig = Figure(figsize=(6.5, 6), layout="constrained")
+        ax = fig.subplots()
+        loci = np.asarray(rl.loci)
+        for k in range(loci.shape[1]):
+            ax.plot(loci[:, k].real, loci[:, k].imag, lw=1.0, color="tab:blue", label="root locus" if k == 0 else None)
+        ol = control.poles(d.open_loop)
+        ax.plot(ol.real, ol.imag, "kx", label="open-loop poles")
+        ax.plot(np.real(poles), np.imag(poles), "r*", ms=9, label="closed-loop poles (design gain)")
         bw = max(d.metrics.get("bandwidth_rad_s", 10.0) or 10.0, 1.0)
-        plt.xlim(-8 * bw, 2 * bw)
-        plt.ylim(-5 * bw, 5 * bw)
-        plt.title(f"{result.airframe} {name}: root locus of L")
-        p = out / f"{stem}_rlocus.png"
-        plt.savefig(p, dpi=90)
-        plt.close("all")
-        paths.append(p)
+        ax.set_xlim(-8 * bw, 2 * bw)
+        ax.set_ylim(-5 * bw, 5 * bw)
+        ax.axvline(0.0, color="k", lw=0.6)
+        ax.set_xlabel("real part σ (1/s)")
+        ax.set_ylabel("imaginary part ω (rad/s)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+        ax.set_title(f"{title}: root locus of L")
+        paths.append(save_figure(fig, out / f"{stem}_rlocus.png", "--plots", dpi=90))
 
-        fig, ax = plt.subplots(figsize=(7, 4))
-        t_end = max(4.0 * (d.metrics["settling_time_s"] if math.isfinite(d.metrics["settling_time_s"]) else 1.0), 0.05)
-        resp = control.step_response(d.closed_loop, np.linspace(0.0, t_end, 800))
+        fig = Figure(figsize=(7, 4), layout="constrained")
+        ax = fig.subplots()
         ax.plot(resp.time, np.squeeze(resp.outputs), label="linear closed loop")
         ax.axhline(1.0, color="k", lw=0.5)
-        ax.set_xlabel("t (s)")
-        ax.set_ylabel("output / step")
+        ax.set_xlabel("time t (s)")
+        ax.set_ylabel(f"output / step (a unit step{', ' + ref_unit if ref_unit else ''})")
         m = d.metrics
-        ax.set_title(f"{result.airframe} {name}: rise {m['rise_time_s']:.3g} s, settle {m['settling_time_s']:.3g} s, "
+        ax.set_title(f"{title}: rise {m['rise_time_s']:.3g} s, settle {m['settling_time_s']:.3g} s, "
                      f"OS {m['overshoot_pct']:.3g} % ({'pass' if d.passed else 'FAIL'})", fontsize=9)
         ax.grid(True)
-        p = out / f"{stem}_step.png"
-        fig.savefig(p, dpi=90)
-        plt.close(fig)
-        paths.append(p)
+        paths.append(save_figure(fig, out / f"{stem}_step.png", "--plots", dpi=90))
     return paths
 
 

@@ -375,7 +375,9 @@ def store(out_dir: Path, spec: RunSpec, outcome: tuple[str, Episode | dict]) -> 
     if kind == "ok":
         save_episode(payload, folder)
         return payload.result.as_dict()
-    folder.mkdir(parents=True, exist_ok=True)
+    from ..io import make_dirs
+
+    make_dirs(folder)
     (folder / "trace.parquet").unlink(missing_ok=True)
     write_json(folder / "summary.json", payload)
     return payload
@@ -532,10 +534,9 @@ def run_sweep(runs: Sequence[RunSpec], out_dir: str | Path, jobs: int | None = N
         raise RacemjError(f"--backend = {backend!r}: one of local, ray")
     jobs = default_jobs() if jobs is None else _positive_int(jobs, "--jobs")
     out = check_output_dir(out_dir)
-    try:
-        (out / "runs").mkdir(exist_ok=True)
-    except OSError as exc:
-        raise RacemjError(f"--out = {str(out)!r}: cannot write there ({exc.strerror})") from None
+    from ..io import make_dirs
+
+    make_dirs(out / "runs", "--out")
     t0 = time.perf_counter()
     summaries: dict[str, dict] = {}
     warnings: list[str] = []

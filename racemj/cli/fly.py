@@ -13,18 +13,42 @@ DEFAULT_TRACK = "square"
 
 
 def format_result(result) -> str:
-    """The lap/split table and the effort and thrust tables (the paper's Tables 12–14) as text."""
+    """The lap/split table and the effort and thrust tables (the paper's Tables 12–14) as text.
+
+    With several laps: best and mean lap named as such, one row of splits per lap, and the effort
+    and thrust columns over all laps (the summary's ``lap_time_s`` is the mean lap).
+    """
+    import math
+
     from .common import table as _table
 
     r = result
     lines = [f"{r.airframe} on {r.track}: {r.status.name.lower()} after {r.sim_time_s:.2f} s simulated"]
-    if r.lap_times_s:
-        lines.append("lap times: " + ", ".join(f"{t:.3f} s" for t in r.lap_times_s))
+    laps = list(r.lap_times_s)
+    many = len(laps) > 1
+    if laps:
+        if many:
+            best = min(range(len(laps)), key=laps.__getitem__)
+            lines.append(f"best lap {laps[best]:.3f} s (lap {best + 1}), mean lap {sum(laps) / len(laps):.3f} s "
+                         f"over {len(laps)} laps")
+        else:
+            lines.append(f"lap time {laps[0]:.3f} s")
+    n = len(r.segments)
+    passes = list(r.pass_times_s)
+    if many and n:
+        rows = []
+        for k in range(len(laps)):
+            p = passes[k * n:(k + 1) * n + 1]
+            if len(p) == n + 1 and all(x is not None and math.isfinite(x) for x in p):
+                rows.append([str(k + 1)] + [f"{b - a:.3f}" for a, b in zip(p, p[1:])] + [f"{laps[k]:.3f}"])
+        lines.append(_table(rows, ["lap"] + [f"{s.from_wp}→{s.to_wp} s" for s in r.segments] + ["lap s"]))
     rows = [[f"{s.from_wp}→{s.to_wp}", f"{s.split_s:.3f}", f"{s.effort_v_min:+.2f}", f"{s.effort_v_max:+.2f}",
              " ".join(f"{x:+.2f}" for x in s.thrust_dev_n_max), " ".join(f"{x:+.2f}" for x in s.thrust_dev_n_min)]
             for s in r.segments]
+    if many:
+        lines.append("per segment: split of lap 1; effort and thrust over all laps")
     lines.append(_table(rows, ["segment", "split s", "effort min V", "effort max V",
-                               "thrust−hover max N (m1 m2 m3 m4)", "thrust−hover min N (m1 m2 m3 m4)"]))
+                               "thrust−hover max N m1..m4", "thrust−hover min N m1..m4"]))
     lines.append(f"top speed {r.max_speed_m_s:.1f} m/s, mean {r.mean_speed_m_s:.1f} m/s, max tilt {r.max_tilt_deg:.0f}°, "
                  f"max rate {r.max_rate_deg_s:.0f}°/s")
     lines.append(f"energy {r.energy_wh:.2f} Wh, charge {r.charge_mah:.0f} mAh, min battery {r.min_battery_v:.2f} V, "

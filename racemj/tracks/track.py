@@ -298,7 +298,37 @@ def _parse_gates(data: dict, wps: np.ndarray, source: Any) -> tuple[Gate, ...]:
         gates[i] = Gate(waypoint=i, center_W=_frozen(c), yaw=float(yaw), width=dims["width_m"],
                         height=dims["height_m"], pole_radius=dims["pole_radius_m"], pole_height=float(pole_h))
         _check_poles_clear(gates[i], wps, source, key)
-    return tuple(gates[i] for i in sorted(gates))
+    out = tuple(gates[i] for i in sorted(gates))
+    _check_gates_apart(out, source)
+    return out
+
+
+def _segment_distance_xy(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) -> float:
+    """Top-view distance between segments ``a``–``b`` and ``c``–``d``, m (0 if they cross)."""
+    def cross(o, p, q):
+        return (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0])
+
+    d1, d2, d3, d4 = cross(c, d, a), cross(c, d, b), cross(a, b, c), cross(a, b, d)
+    if d1 * d2 < 0 and d3 * d4 < 0:
+        return 0.0
+    return min(_point_segment_distance_xy(a, c, d), _point_segment_distance_xy(b, c, d),
+               _point_segment_distance_xy(c, a, b), _point_segment_distance_xy(d, a, b))
+
+
+def _check_gates_apart(gates: tuple[Gate, ...], source: Any) -> None:
+    """No two gates may touch: their poles stand on the ground, so two gates whose pole-to-pole spans come
+    within the sum of their pole radii (top view) intersect, whatever their heights."""
+    for k, g in enumerate(gates):
+        pg = g.poles_W()
+        for h in gates[k + 1:]:
+            ph = h.poles_W()
+            d = _segment_distance_xy(pg[0], pg[1], ph[0], ph[1])
+            need = g.pole_radius + h.pole_radius
+            if d <= need:
+                raise config_error(source, "gates", f"waypoints {g.waypoint + 1} and {h.waypoint + 1}",
+                                   f"these two gates intersect ({d:.2f} m apart seen from above, their poles "
+                                   f"stand on the ground; they need more than {need:.2f} m): move a waypoint, "
+                                   "or give one of them no gate (gates: [{waypoint: N}, ...])")
 
 
 def _check_poles_clear(gate: Gate, wps: np.ndarray, source: Any, key: str) -> None:
