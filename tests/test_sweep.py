@@ -138,7 +138,7 @@ def test_frame_that_cannot_hover_fails_in_the_pool(tmp_path):
     heavy.write_text("name: brick\nshape: SY\nwheelbase_front_mm: 250\nwheelbase_rear_mm: 250\nalpha_deg: 90\n"
                      "beta_deg: 90\ncomponents:\n  battery:\n    mass_g: 5000\n")  # thrust-to-weight well below 1
     runs = expand_runs([str(heavy), "SY250"], ["square"])
-    assert runs[0].airframe_label.startswith("brick-")
+    assert runs[0].airframe_label == "brick"  # user airframes go by their YAML name everywhere
     res = run_sweep(runs, tmp_path / "out", jobs=2, progress=False)
     assert res.rows[0]["status"] != "completed" and res.rows[1]["status"] == "completed"
     assert len(res.failed) == 1

@@ -165,7 +165,7 @@ def test_fpv_sees_the_next_gates_poles(lap):
     (dict(camera="side"), "--camera"),
     (dict(size=(0, 64)), "--size"),
     (dict(size=(95, 64)), "--size"),
-    (dict(out_path="/nonexistent_dir/lap.mp4"), "-o"),
+    (dict(out_path="@file/lap.mp4"), "-o"),  # a file where the folder should be
     (dict(out_path="lap.avi"), "-o"),
     (dict(still_time_s=-0.5), "--still-time"),
     (dict(still_time_s=math.nan), "--still-time"),
@@ -175,6 +175,9 @@ def test_bad_input(lap, tmp_path, kwargs, needle):
     vehicle, track = lap
     args = dict(out_path=tmp_path / "x.mp4", size=(96, 64), duration_s=0.1)
     args.update(kwargs)
+    if str(args["out_path"]).startswith("@file"):
+        (tmp_path / "file").write_text("")
+        args["out_path"] = tmp_path / "file" / "lap.mp4"
     with pytest.raises(RacemjError, match=needle):
         render_lap(vehicle, track, **args)
 
