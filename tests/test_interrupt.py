@@ -1,0 +1,118 @@
+"""Nothing half-written: Ctrl-C (SIGINT) at a random moment of ``render``, ``fly --out`` and ``sweep``
+leaves only complete files or the previous ones, and no temporary files.
+
+Each case runs the CLI in a subprocess and interrupts it after a random delay. One interruption per
+command runs in the fast suite; ``-m slow`` runs five more of each.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import random
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+ENV = dict(os.environ, PYTHONPATH=str(ROOT), MUJOCO_GL=os.environ.get("MUJOCO_GL", "egl"))
+
+
+def _interrupt(argv: list[str], cwd: Path, delay: float) -> int:
+    p = subprocess.Popen([sys.executable, "-m", "racemj", *argv, "-q"], cwd=cwd, env=ENV,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    time.sleep(delay)
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=120)
+    assert b"Traceback" not in err, err.decode()
+    return p.returncode
+
+
+def _no_tmp(root: Path) -> None:
+    left = [str(p) for p in root.rglob("*") if ".tmp" in p.name]
+    assert not left, left
+
+
+def _check_render(tmp: Path, seed: int) -> None:
+    video = tmp / "lap.mp4"
+    video.write_bytes(b"previous")
+    _interrupt(["render", "SY250", "square", "-o", "lap.mp4", "--size", "96x64", "--duration", "3"], tmp,
+               random.Random(seed).uniform(0.5, 4.0))
+    data = video.read_bytes()
+    if data != b"previous":
+        import imageio.v3 as iio
+
+        assert data[4:8] == b"ftyp"
+        assert len(iio.imread(video, index=None)) > 0  # decodes: a whole video
+    _no_tmp(tmp)
+
+
+def _check_fly(tmp: Path, seed: int) -> None:
+    out = tmp / "run"
+    if not (out / "summary.json").exists():
+        subprocess.run([sys.executable, "-m", "racemj", "fly", "--out", "run", "-q"], cwd=tmp, env=ENV,
+                       check=True, capture_output=True)
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    _interrupt(["fly", "--laps", "3", "--out", "run", "--plot"], tmp, random.Random(seed).uniform(0.3, 3.0))
+    for p in out.iterdir():
+        data = p.read_bytes()
+        if before.get(p.name) == data:
+            continue
+        if p.suffix == ".json":
+            assert json.loads(data)["laps"] == 3
+        elif p.suffix == ".parquet":
+            from racemj.results import read_trace
+
+            assert len(read_trace(p)["t"]) > 0
+        elif p.suffix == ".png":
+            assert data[:4] == b"\x89PNG"
+    _no_tmp(tmp)
+
+
+def _check_sweep(tmp: Path, seed: int) -> None:
+    from racemj.batch.sweep import expand_runs, load_summary
+
+    argv = ["sweep", "--airframes", "SY250,HS200", "--tracks", "square,i", "-j", "2", "--out", "sw", "--no-report"]
+    _interrupt(argv, tmp, random.Random(seed).uniform(1.0, 6.0))
+    for spec in expand_runs(["SY250", "HS200"], ["square", "i"]):
+        if (tmp / "sw" / "runs" / spec.run_id / "summary.json").exists():
+            summary, problem = load_summary(tmp / "sw", spec)
+            assert problem is None and summary is not None, problem
+    _no_tmp(tmp)
+
+
+CHECKS = {"render": _check_render, "fly": _check_fly, "sweep": _check_sweep}
+
+
+@pytest.mark.parametrize("command", list(CHECKS))
+def test_sigint_leaves_complete_files(command, tmp_path):
+    CHECKS[command](tmp_path, seed=0)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", range(1, 6))
+@pytest.mark.parametrize("command", list(CHECKS))
+def test_sigint_at_random_moments(command, seed, tmp_path):
+    CHECKS[command](tmp_path, seed)
+
+
+def test_corrupt_trace_in_sweep_is_recomputed(tmp_path, capsys):
+    """A trace that is counted as done must be readable with the summary's row count; a broken one is
+    reported in one warning line and flown again, and the report builds."""
+    from racemj.cli import main
+
+    argv = ["sweep", "--airframes", "SY250", "--tracks", "square", "-j", "1", "--out", str(tmp_path), "-q"]
+    assert main(argv) == 0
+    trace = next((tmp_path / "runs").glob("*/trace.parquet"))
+    trace.write_bytes(trace.read_bytes()[:200])
+    capsys.readouterr()
+    assert main(argv) == 0
+    captured = capsys.readouterr()
+    assert "1 flown" in captured.out
+    warn = [ln for ln in captured.err.splitlines() if "warning" in ln]
+    assert len(warn) == 1 and "trace.parquet" in warn[0] and "recomputing" in warn[0], captured.err
+    assert main(argv) == 0 and "already done" in capsys.readouterr().out
