@@ -357,7 +357,6 @@ def test_wheelbase_limit_and_override():
 
 
 @pytest.mark.parametrize("changes, fragments", [
-    ({"propulsion": {"motor": "x"}}, ["propulsion", "unknown key"]),
     ({"colour": "red"}, ["colour", "unknown key"]),
     ({"frame": {"arm_length_mm": 3}}, ["frame.arm_length_mm", "unknown key"]),
     ({"components": {"battery": {"capacity_mah": 1500}}}, ["components.battery.capacity_mah", "unknown key"]),
@@ -399,6 +398,14 @@ def test_wheelbase_limit_and_override():
 ])
 def test_validation_errors_name_file_key_and_what_is_allowed(changes, fragments):
     raises(seed_dict("SY250", **changes), *fragments)
+
+
+def test_bad_propulsion_section_is_named_by_the_vehicle_loader():
+    from racemj.vehicle import vehicle_from_dict
+
+    with pytest.raises(RacemjError) as info:
+        vehicle_from_dict(seed_dict("SY250", propulsion={"motor": "x"}), "test.yaml")
+    assert str(info.value).startswith("test.yaml: ") and "propulsion.motor = 'x'" in str(info.value)
 
 
 def test_missing_key_and_non_mapping():

@@ -303,6 +303,10 @@ def compute_run(spec: RunSpec) -> tuple[str, Episode | dict]:
         if spec.seed:
             track = replace(track, start_position_W=track.start_position_W + start_offset(spec.seed))
         gains = _gains(spec.gains)
+        if gains is None:  # the designed gains; a user airframe's are designed on first use (cached per user)
+            from ..analysis.autogains import ensure_gains
+
+            gains = ensure_gains(vehicle, quiet=True)
         pilot = _pilot(spec.pilot)
         sim = Simulator(vehicle, gains=gains, track=track, pilot=pilot)
         episode = fly(vehicle, track, gains=gains, pilot=pilot, sim=sim, timeout_s=spec.timeout_s)

@@ -22,7 +22,8 @@ def register(subparsers) -> None:
     p.add_argument("--json", action="store_true", help="print the results as JSON instead of tables")
     p.add_argument("--plots", metavar="DIR", help="write Bode, root-locus and step plots (PNG) per loop into DIR")
     p.add_argument("--save", action="store_true",
-                   help="write the tuned gains to models/<NAME>/gains.yaml (a user airframe: ./models/<NAME>/)")
+                   help="write the tuned gains to models/<NAME>/gains.yaml (a user airframe: ./models/<NAME>/ and "
+                        "the per-user gains cache that fly, render and sweep read)")
     p.add_argument("--requirements", metavar="FILE", help="requirements YAML overriding the defaults")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar on stderr")
     p.set_defaults(func=run)
@@ -106,6 +107,14 @@ def run(args) -> int:
             path = save_tuned_gains(vehicle, result, models_dir=roots[vehicle.name])
             if not args.json:
                 tqdm.write(f"wrote {path}")
+            if not vehicle.is_seed:  # and where fly, render and sweep look for a user airframe's gains
+                from ..control.gains import save_gains
+                from ..sim.models import user_gains_path
+
+                cached = user_gains_path(vehicle)
+                save_gains(result.gains, cached, header=f"racemj design {vehicle.source} --save")
+                if not args.json:
+                    tqdm.write(f"wrote {cached} (used by fly, render and sweep for this airframe)")
         if args.plots:
             write_design_plots(result, args.plots)
         if not args.json:

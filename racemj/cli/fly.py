@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 
 from ..errors import RacemjError
@@ -51,9 +52,11 @@ def format_result(result) -> str:
                                "thrust−hover max N m1..m4", "thrust−hover min N m1..m4"]))
     lines.append(f"top speed {r.max_speed_m_s:.1f} m/s, mean {r.mean_speed_m_s:.1f} m/s, max tilt {r.max_tilt_deg:.0f}°, "
                  f"max rate {r.max_rate_deg_s:.0f}°/s")
-    lines.append(f"energy {r.energy_wh:.2f} Wh, charge {r.charge_mah:.0f} mAh, min battery {r.min_battery_v:.2f} V, "
-                 f"peak motor current {r.peak_current_a:.1f} A, saturated {r.saturation_time_s:.2f} s, "
-                 f"gate misses {r.gate_misses}")
+    lines.append(f"energy {r.energy_wh:.2f} Wh, charge {r.charge_mah:.0f} mAh, mean pack current {r.mean_current_a:.1f} A, "
+                 f"min battery {r.min_battery_v:.2f} V ({r.min_cell_v:.2f} V/cell)")
+    lines.append(f"peak motor current {r.peak_current_a:.1f} A, in ESC current limit {max(r.esc_limit_time_s):.2f} s, "
+                 f"saturated {r.saturation_time_s:.2f} s, gate misses {r.gate_misses}")
+    lines += [f"warning: {w}" for w in r.warnings]
     return "\n".join(lines)
 
 
@@ -100,7 +103,12 @@ def load_run_inputs(args):
     track = load_track(args.track)
     if args.laps is not None:
         track = track.with_laps(args.laps)
-    gains = load_gains(args.gains) if args.gains else None
+    if args.gains:
+        gains = load_gains(args.gains)
+    else:  # the airframe's designed gains; a user airframe gets them designed on first use (cached)
+        from ..analysis.autogains import ensure_gains
+
+        gains = ensure_gains(vehicle, quiet=bool(getattr(args, "quiet", False)))
     pilot = load_pilot(args.pilot) if args.pilot else None
     return vehicle, track, gains, pilot
 
@@ -121,11 +129,8 @@ def cmd_fly(args) -> int:
     if args.save:
         check_output_file(args.save, "--save", (".rrd",))
     from ..sim.runner import ExitStatus, default_timeout, fly
-    from .progress import compile_notice
-
-    compile_notice(args.quiet)
     timeout = args.timeout if args.timeout is not None else default_timeout(track)
-    observers = [FlightProgress(timeout, disable=args.quiet or args.json)]
+    observers = [FlightProgress(timeout, disable=args.quiet or args.json, quiet=args.quiet)]
     with contextlib.ExitStack() as stack:
         rrd = stack.enter_context(atomic_path(args.save, "--save")) if args.save else None
         if args.rerun or args.save or args.connect:
@@ -141,6 +146,8 @@ def cmd_fly(args) -> int:
         paths["effort_thrust"] = plot_effort_thrust(episode, out / "effort_thrust.png")
     if args.json:
         print(json.dumps(episode.result.as_dict(), indent=2))
+        for w in episode.result.warnings:
+            print(f"racemj: warning: {w}", file=sys.stderr)
     else:
         print(format_result(episode.result))
         print("wrote " + ", ".join(str(p) for p in paths.values()) + (f", {args.save}" if args.save else ""))

@@ -21,13 +21,16 @@ COMPILE_S = "30-60"
 class FlightProgress:
     """Observer: a tqdm bar of gates passed (``laps × waypoints + 1``), shown after :data:`SHOW_AFTER_S`."""
 
-    def __init__(self, timeout_s: float, disable: bool = False, desc: str = "fly") -> None:
+    def __init__(self, timeout_s: float, disable: bool = False, desc: str = "fly", quiet: bool = False) -> None:
         self.disable = disable
+        self.quiet = quiet
         self.desc = desc
         self.timeout_s = timeout_s
         self.bar = None
 
     def on_reset(self, sim) -> None:
+        # every input and output has been checked by now: the compile notice cannot precede an error line
+        compile_notice(self.quiet)
         self.t0 = time.perf_counter()
         self.total = len(sim.splits)
         self.bar = None

@@ -11,8 +11,10 @@ def cmd_sweep(args) -> int:
     runs = expand_runs(args.airframes, args.tracks, laps=args.laps or 1, gains_files=args.gains, seeds=args.seeds,
                        pilot=args.pilot, timeout_s=args.timeout)
     if not args.quiet:
+        from ..io import probe_dir
         from .progress import compile_notice
 
+        probe_dir(args.out, "--out")  # a bad --out is reported alone, before any notice
         compile_notice()
     res = run_sweep(runs, args.out, jobs=args.jobs, backend=args.backend, address=args.address,
                     progress=not args.quiet)

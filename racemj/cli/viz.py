@@ -63,7 +63,7 @@ def _render(args) -> int:
     from ..render import render_lap
     from ..render.video import parse_size
     from .fly import load_run_inputs
-    from .progress import FlightProgress, compile_notice
+    from .progress import FlightProgress
 
     size = parse_size(args.size, "--size")
     fps = _number(args.fps, "--fps")
@@ -72,8 +72,7 @@ def _render(args) -> int:
     if still_time is not None and args.still is None:
         raise RacemjError(f"--still-time {args.still_time}: needs --still F.png (the file to write the frame to)")
     vehicle, track, gains, pilot = load_run_inputs(args)
-    compile_notice(args.quiet)
-    progress = FlightProgress(args.timeout, disable=args.quiet, desc="render")
+    progress = FlightProgress(args.timeout, disable=args.quiet, desc="render", quiet=args.quiet)
     result = render_lap(vehicle, track, Path(args.output), camera=args.camera, size=size, fps=fps,
                         osd=not args.no_osd, duration_s=duration, still_path=args.still, still_time_s=still_time,
                         pilot=pilot, gains=gains, timeout_s=args.timeout, progress=progress)

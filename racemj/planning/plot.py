@@ -15,7 +15,7 @@ def plot_plan_top_view(track, traj, path: str | Path, *, title: str | None = Non
     from matplotlib.collections import LineCollection
     from matplotlib.figure import Figure
 
-    from ..tracks.plot import _save_atomic
+    from ..io import save_figure
 
     fig = Figure(figsize=(8, 6))
     ax = fig.add_subplot(1, 1, 1)
@@ -47,5 +47,5 @@ def plot_plan_top_view(track, traj, path: str | Path, *, title: str | None = Non
     ax.set_title(title or f"{track.name}: time-optimal plan")
     fig.tight_layout()
     path = Path(path)
-    _save_atomic(fig, path)
+    save_figure(fig, path)
     return path

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import RacemjError
-from ..results import _atomic_write_bytes, write_json
+from ..io import write_bytes, write_json
 
 FORMAT = "racemj-trajectory-1"
 
@@ -58,7 +58,7 @@ def write_trajectory(path: str | Path, traj: Trajectory) -> Path:
     buf = io.BytesIO()
     np.savez(buf, format=np.array(FORMAT), **{f.name: getattr(traj, f.name) for f in fields(Trajectory)})
     path = Path(path)
-    _atomic_write_bytes(path, buf.getvalue())
+    write_bytes(path, buf.getvalue())
     return path
 
 

@@ -342,12 +342,25 @@ def _segment_distance_xy(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndar
                _point_segment_distance_xy(c, a, b), _point_segment_distance_xy(d, a, b))
 
 
+def _stacked(g: Gate, h: Gate) -> bool:
+    """Two openings one above the other on the same pair of poles (a ladder gate, Split-S's gates 4 and 5):
+    each pole of one stands on a pole of the other, and the openings do not overlap in height."""
+    pg, ph = g.poles_W()[:, :2], h.poles_W()[:, :2]
+    tol = max(g.pole_radius, h.pole_radius)
+    shared = all(min(np.linalg.norm(p - q) for q in ph) <= tol for p in pg)
+    gap = abs(g.center_W[2] - h.center_W[2]) - 0.5 * (g.height + h.height)
+    return shared and gap > 0.0
+
+
 def _check_gates_apart(gates: tuple[Gate, ...], source: Any) -> None:
     """No two gates may touch: their poles stand on the ground, so two gates whose pole-to-pole spans come
-    within the sum of their pole radii (top view) intersect, whatever their heights."""
+    within the sum of their pole radii (top view) intersect, whatever their heights, unless they are
+    two openings stacked on the same poles (:func:`_stacked`)."""
     for k, g in enumerate(gates):
         pg = g.poles_W()
         for h in gates[k + 1:]:
+            if _stacked(g, h):
+                continue
             ph = h.poles_W()
             d = _segment_distance_xy(pg[0], pg[1], ph[0], ph[1])
             need = g.pole_radius + h.pole_radius
