@@ -7,10 +7,10 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.28339617827880287, ki: 0.7390452093139234, kd: 0.0049900916175908356, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.4030618962206526, ki: 1.0511114344167556, kd: 0.0070971874141585265, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_roll: {kp: 0.23010466899235005, ki: 0.4872298522225287, kd: 0.004051724998131793, n: 500.0, out_min: -0.3513764039027392,
+  out_max: 0.3513764039027392, i_limit: 0.07027528078054784, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_pitch: {kp: 0.32726773090792716, ki: 0.6929655485294511, kd: 0.005762589921396166, n: 500.0, out_min: -0.3513764039027392,
+  out_max: 0.3513764039027392, i_limit: 0.07027528078054784, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 rate_yaw: {kp: 0.10733375321867215, ki: 0.5287676359753151, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
@@ -19,9 +19,9 @@ att_pitch: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, 
   anti_windup: clamp, kb: 0.0}
 att_yaw: {kp: 29.963282511621077, ki: 0.0, kd: 0.0, n: 100.0, out_min: -6.0, out_max: 6.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-pos_x: {kp: 5.7004106812119915, ki: 0.34025085597051774, kd: 3.5813299251433093, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
-  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-pos_y: {kp: 5.7004106812119915, ki: 0.34025085597051774, kd: 3.5813299251433093, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
-  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+pos_x: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+pos_y: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
 alt: {kp: 10.137582944640865, ki: 0.8069407350096531, kd: 4.457539968580886, n: 40.0, out_min: -15.0, out_max: 15.0, i_limit: 3.0,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}

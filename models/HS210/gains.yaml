@@ -7,10 +7,10 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.30386627304386105, ki: 0.7924274587225062, kd: 0.0053485399010693765, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.43206484618923763, ki: 1.1267458038018185, kd: 0.007605042989943722, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_roll: {kp: 0.2467254449278739, ki: 0.5224231329080166, kd: 0.004342768526388417, n: 500.0, out_min: -0.36761446757598987,
+  out_max: 0.36761446757598987, i_limit: 0.07352289351519797, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_pitch: {kp: 0.35081679301192426, ki: 0.742828969811403, kd: 0.006174945302727407, n: 500.0, out_min: -0.36761446757598987,
+  out_max: 0.36761446757598987, i_limit: 0.07352289351519797, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 rate_yaw: {kp: 0.11654841242151837, ki: 0.5741626158106008, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,

@@ -7,15 +7,15 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.3242701756157957, ki: 0.8456370910424641, kd: 0.005703724712053395, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.5181460594215992, ki: 1.3512298058010281, kd: 0.009113889299143125, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_roll: {kp: 0.21378138678705183, ki: 0.36754438300755793, kd: 0.0037602908638723303, n: 500.0, out_min: -0.3726706003589683,
+  out_max: 0.3726706003589683, i_limit: 0.07453412007179366, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_pitch: {kp: 0.3415978140174044, ki: 0.5872932142348785, kd: 0.00600850784286429, n: 500.0, out_min: -0.3726706003589683,
+  out_max: 0.3726706003589683, i_limit: 0.07453412007179366, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 rate_yaw: {kp: 0.13640693023349895, ki: 0.6719933652489607, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_roll: {kp: 13.023123394503417, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-att_pitch: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_pitch: {kp: 13.023123394503417, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
 att_yaw: {kp: 29.963282511621077, ki: 0.0, kd: 0.0, n: 100.0, out_min: -6.0, out_max: 6.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}

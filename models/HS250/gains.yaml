@@ -7,21 +7,21 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.3636143040187759, ki: 0.9482393554323834, kd: 0.0063911124312713615, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.5964280840490239, ki: 1.5553749556321477, kd: 0.010483193043275453, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_roll: {kp: 0.23971976461024883, ki: 0.4121390281098474, kd: 0.0042134645163543795, n: 500.0, out_min: -0.39870416448233326,
+  out_max: 0.39870416448233326, i_limit: 0.07974083289646666, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_pitch: {kp: 0.3932067532409036, ki: 0.6760220601351541, kd: 0.0069112478275002755, n: 500.0, out_min: -0.39870416448233326,
+  out_max: 0.39870416448233326, i_limit: 0.07974083289646666, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 rate_yaw: {kp: 0.15837261920408693, ki: 0.7802048558681698, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_roll: {kp: 13.023123394503417, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-att_pitch: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_pitch: {kp: 13.023123394503417, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
 att_yaw: {kp: 29.963282511621077, ki: 0.0, kd: 0.0, n: 100.0, out_min: -6.0, out_max: 6.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-pos_x: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
-  anti_windup: clamp, kb: 0.0}
-pos_y: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
-  anti_windup: clamp, kb: 0.0}
+pos_x: {kp: 4.0, ki: 0.2, kd: 3.6, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true, anti_windup: clamp,
+  kb: 0.0}
+pos_y: {kp: 4.0, ki: 0.2, kd: 3.6, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true, anti_windup: clamp,
+  kb: 0.0}
 alt: {kp: 10.137582944640865, ki: 0.8069407350096531, kd: 4.457539968580886, n: 40.0, out_min: -15.0, out_max: 15.0, i_limit: 3.0,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}

@@ -7,21 +7,21 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.2635584707080105, ki: 0.6873121096193279, kd: 0.004640712690568983, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.4230267330727044, ki: 1.1031760639394839, kd: 0.007448614811532104, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_roll: {kp: 0.17375602076396587, ki: 0.2987306350910447, kd: 0.0030594796230831076, n: 500.0, out_min: -0.34434142744957713,
+  out_max: 0.34434142744957713, i_limit: 0.06886828548991543, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_pitch: {kp: 0.2788885578901617, ki: 0.47948011039759747, kd: 0.004910643419574294, n: 500.0, out_min: -0.34434142744957713,
+  out_max: 0.34434142744957713, i_limit: 0.06886828548991543, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 rate_yaw: {kp: 0.10735862943453132, ki: 0.5288901858485601, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_roll: {kp: 13.023123394503417, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-att_pitch: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_pitch: {kp: 13.023123394503417, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
 att_yaw: {kp: 29.963282511621077, ki: 0.0, kd: 0.0, n: 100.0, out_min: -6.0, out_max: 6.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-pos_x: {kp: 8.123670483618943, ki: 0.5788532249433501, kd: 3.135225874666596, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
-  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-pos_y: {kp: 8.123670483618943, ki: 0.5788532249433501, kd: 3.135225874666596, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
-  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+pos_x: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+pos_y: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
 alt: {kp: 10.137582944640865, ki: 0.8069407350096531, kd: 4.457539968580886, n: 40.0, out_min: -15.0, out_max: 15.0, i_limit: 3.0,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}

@@ -7,21 +7,21 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.2797397792512633, ki: 0.7295099918630206, kd: 0.004923782618323541, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.4563614186629161, ki: 1.1901068046398589, kd: 0.008032552348830064, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_roll: {kp: 0.1844238614737584, ki: 0.3170713568471872, kd: 0.003246098949384579, n: 500.0, out_min: -0.3592046262801672,
+  out_max: 0.3592046262801672, i_limit: 0.07184092525603344, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_pitch: {kp: 0.30086509427699637, ki: 0.5172633460119691, kd: 0.005295615538220447, n: 500.0, out_min: -0.3592046262801672,
+  out_max: 0.3592046262801672, i_limit: 0.07184092525603344, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 rate_yaw: {kp: 0.11658157440184173, ki: 0.5743259845684614, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_roll: {kp: 13.023123394503417, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-att_pitch: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_pitch: {kp: 13.023123394503417, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
 att_yaw: {kp: 29.963282511621077, ki: 0.0, kd: 0.0, n: 100.0, out_min: -6.0, out_max: 6.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-pos_x: {kp: 4.0, ki: 0.2, kd: 3.0, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true, anti_windup: clamp,
-  kb: 0.0}
-pos_y: {kp: 4.0, ki: 0.2, kd: 3.0, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true, anti_windup: clamp,
-  kb: 0.0}
+pos_x: {kp: 5.7004106812119915, ki: 0.34025085597051774, kd: 3.103819268457535, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
+  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+pos_y: {kp: 5.7004106812119915, ki: 0.34025085597051774, kd: 3.103819268457535, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
+  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 alt: {kp: 10.137582944640865, ki: 0.8069407350096531, kd: 4.457539968580886, n: 40.0, out_min: -15.0, out_max: 15.0, i_limit: 3.0,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}

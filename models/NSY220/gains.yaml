@@ -7,15 +7,15 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.26798354304797617, ki: 0.6988518859620485, kd: 0.004715127460358, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.5202930956968099, ki: 1.356828882270777, kd: 0.00915447357345934, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_roll: {kp: 0.17667333531401486, ki: 0.30374623814447976, kd: 0.00310853899973631, n: 500.0, out_min: -0.3490858389651538,
+  out_max: 0.3490858389651538, i_limit: 0.06981716779303077, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_pitch: {kp: 0.3430132892196028, ki: 0.5897267748346733, kd: 0.006035263810873344, n: 500.0, out_min: -0.3490858389651538,
+  out_max: 0.3490858389651538, i_limit: 0.06981716779303077, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 rate_yaw: {kp: 0.12631057919758382, ki: 0.6222548299872585, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_roll: {kp: 13.023123394503417, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-att_pitch: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+att_pitch: {kp: 13.023123394503417, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
 att_yaw: {kp: 29.963282511621077, ki: 0.0, kd: 0.0, n: 100.0, out_min: -6.0, out_max: 6.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}

@@ -7,10 +7,10 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.30323298425826384, ki: 0.7907759578238336, kd: 0.00533927606032098, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.3833605071788471, ki: 0.9997338284214766, kd: 0.00675014818542698, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_roll: {kp: 0.2462112435463611, ki: 0.5213343489897057, kd: 0.004335246713561038, n: 500.0, out_min: -0.37881338139153914,
+  out_max: 0.37881338139153914, i_limit: 0.07576267627830784, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_pitch: {kp: 0.311271108682153, ki: 0.6590938677971375, kd: 0.0054808100211179355, n: 500.0, out_min: -0.37881338139153914,
+  out_max: 0.37881338139153914, i_limit: 0.07576267627830784, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 rate_yaw: {kp: 0.1073587712999561, ki: 0.5288908847325834, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
 att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,

@@ -7,10 +7,10 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.3279917014729815, ki: 0.8553421473096142, kd: 0.005773050545882621, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.4081192243935646, ki: 1.0643000179072566, kd: 0.007183391837627161, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_roll: {kp: 0.26631418376231225, ki: 0.5639008585418516, kd: 0.0046874516551509435, n: 500.0, out_min: -0.39933646000093637,
+  out_max: 0.39933646000093637, i_limit: 0.07986729200018727, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_pitch: {kp: 0.331374048898104, ki: 0.7016603773492831, kd: 0.005832583950420835, n: 500.0, out_min: -0.39933646000093637,
+  out_max: 0.39933646000093637, i_limit: 0.07986729200018727, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 rate_yaw: {kp: 0.1165816977917731, ki: 0.5743265924350491, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
 att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,

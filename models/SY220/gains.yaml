@@ -7,10 +7,10 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.3540877887272758, ki: 0.9233959523547576, kd: 0.006230033682193121, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.43421531164785904, ki: 1.1323538229524004, kd: 0.007639845549640559, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_roll: {kp: 0.2875030069712737, ki: 0.60876664612487, kd: 0.00505850095424334, n: 500.0, out_min: -0.420010264287447,
+  out_max: 0.420010264287447, i_limit: 0.0840020528574894, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_pitch: {kp: 0.35256287210706555, ki: 0.7465261649323017, kd: 0.0062032033813217095, n: 500.0, out_min: -0.420010264287447,
+  out_max: 0.420010264287447, i_limit: 0.0840020528574894, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 rate_yaw: {kp: 0.1263108996954102, ki: 0.6222564088836718, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
 att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
@@ -19,9 +19,9 @@ att_pitch: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, 
   anti_windup: clamp, kb: 0.0}
 att_yaw: {kp: 29.963282511621077, ki: 0.0, kd: 0.0, n: 100.0, out_min: -6.0, out_max: 6.0, i_limit: 1.0, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
-pos_x: {kp: 11.577064498867005, ki: 0.984776526341348, kd: 3.742759415675696, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
-  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-pos_y: {kp: 11.577064498867005, ki: 0.984776526341348, kd: 3.742759415675696, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5,
-  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+pos_x: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+pos_y: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
 alt: {kp: 10.137582944640865, ki: 0.8069407350096531, kd: 4.457539968580886, n: 40.0, out_min: -15.0, out_max: 15.0, i_limit: 3.0,
   d_on_measurement: true, anti_windup: clamp, kb: 0.0}

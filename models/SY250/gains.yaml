@@ -7,10 +7,10 @@ att_hz: 500.0
 pos_hz: 100.0
 alt_hz: 100.0
 max_tilt_deg: 60.0
-rate_roll: {kp: 0.44054235838804223, ki: 1.148853599381416, kd: 0.007742481088496239, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
-rate_pitch: {kp: 0.5206698813086253, ki: 1.3578114699790584, kd: 0.0091507130531833, n: 500.0, out_min: -1.0, out_max: 1.0,
-  i_limit: 0.2, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_roll: {kp: 0.35770014320469024, ki: 0.7574039617570414, kd: 0.006286538720699515, n: 500.0, out_min: -0.4829365824300385,
+  out_max: 0.4829365824300385, i_limit: 0.09658731648600771, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_pitch: {kp: 0.422760008340482, ki: 0.895163480564473, kd: 0.007429958339364853, n: 500.0, out_min: -0.4829365824300385,
+  out_max: 0.4829365824300385, i_limit: 0.09658731648600771, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
 rate_yaw: {kp: 0.15858972901081336, ki: 0.781274422857185, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1, d_on_measurement: true,
   anti_windup: clamp, kb: 0.0}
 att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,

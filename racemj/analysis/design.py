@@ -327,6 +327,37 @@ def effort_limit(name: str, gains: CascadeGains) -> float:
 
 
 # -- the design ---------------------------------------------------------------------------------------------
+RATE_I_LIMIT_FRACTION = 0.2
+"""Rate-loop integral limit as a fraction of the loop's output limit (0.2 N·m of 1 N·m in the defaults)."""
+
+
+def _with_torque_authority(sim, base: CascadeGains) -> CascadeGains:
+    """``base`` with the roll and pitch rate loops' output limits set to the airframe's torque authority about hover.
+
+    The authority is what the mixer can give with the collective at hover and every motor between idle and
+    full thrust (steady motor model at the hover pack voltage, ESC current limit included,
+    :func:`racemj.control.allocation.torque_authority`). A fixed 1 N·m would let a 3-inch frame's design
+    command five times what its motors can give, and the flown loop would live in saturation. Yaw keeps its
+    limits: its authority (k_Q/k_T times the thrust range, ~0.06 N·m on SY250) is the first the mixer gives up,
+    by design, so yaw saturating is the expected priority, not a loop living in saturation.
+    """
+    from ..control.allocation import torque_authority
+    from ..physics.steady import max_steady_speed
+
+    if not hasattr(sim, "trim"):
+        sim.reset()
+    p = sim.P[0]
+    speed = [max_steady_speed(v, p["i_limit"], p["k_e"], p["r_motor"], p["i_no_load"], p["k_q"])
+             for v in (p["idle_duty"] * sim.trim.vbatt, sim.trim.vbatt)]
+    t_min, t_max = (p["k_t"] * w * w for w in speed)
+    tau = torque_authority(sim.mixer, float(sim.trim.thrust.sum()), t_min, t_max)
+    loops = {}
+    for k, name in enumerate(("rate_roll", "rate_pitch")):
+        g = base.loop(name)
+        loops[name] = replace(g, out_min=-tau[k], out_max=tau[k], i_limit=min(g.i_limit, RATE_I_LIMIT_FRACTION * tau[k]))
+    return replace(base, **loops)
+
+
 def _rate_candidates(name: str, base: PIDGains, inertia: float, tau: float, ratios):
     for wc in np.geomspace(40.0, 600.0, 14):
         kp = inertia * wc
@@ -406,6 +437,7 @@ def design_airframe(vehicle, requirements: Requirements | None = None, *, sim=No
     req = requirements if requirements is not None else load_requirements()
     if sim is None:
         sim = Simulator(vehicle, gains=base)
+    base = _with_torque_authority(sim, base)
     plants = loop_plants(sim, base)
     sep = req.separation_min
     tau = plants.tau_motor

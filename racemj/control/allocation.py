@@ -156,3 +156,22 @@ def mix(wrench_cmd: np.ndarray, mixer: np.ndarray, t_min: float, t_max: float, o
     tol = 1e-12 * (abs(thrust) + t_max)
     # Scales within rounding of 1 mean the command just touches a bound: not a saturation.
     return lam < 1.0 - 1e-12 or mu < 1.0 - 1e-12 or abs(c - thrust) > tol or clipped
+
+
+def torque_authority(mixer: np.ndarray, collective: float, t_min: float, t_max: float) -> np.ndarray:
+    """Largest body torque about each axis alone, N·m, (3,): with the collective held at ``collective`` (N),
+    the torque ``τ`` on axis k must keep every motor's ``M[i,0]·T + M[i,k]·τ`` within [t_min, t_max], both signs.
+
+    This is what the rate loops can really command; their output limits are set to it by the design.
+    """
+    base = mixer[:, 0] * collective
+    out = np.zeros(3)
+    for k in range(3):
+        col = mixer[:, k + 1]
+        bound = np.inf
+        for i in range(4):
+            if col[i] != 0.0:
+                room_up, room_down = t_max - base[i], base[i] - t_min
+                bound = min(bound, min(room_up, room_down) / abs(col[i]))
+        out[k] = max(bound, 0.0)
+    return out

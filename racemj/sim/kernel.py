@@ -313,9 +313,12 @@ def _check_exit(p, s, qpos, qvel, poles, mode) -> int:
     return _RUNNING
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def run_steps(n_steps, mj, P, S, M, controller, battery, pilot, track, legs, trace) -> int:
-    """Run up to ``n_steps`` physics steps; returns the exit status (RUNNING if none occurred)."""
+    """Run up to ``n_steps`` physics steps; returns the exit status (RUNNING if none occurred).
+
+    Runs without the GIL: independent simulators (each with its own MjData) can step in parallel threads.
+    """
     m_ptr, d_ptr, qpos, qvel, ctrl, xfrc = mj
     cmd, gains, pid, mixer = controller
     soc_table, volt_table = battery
