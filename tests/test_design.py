@@ -110,8 +110,8 @@ def test_position_step_nonlinear_matches_linear(sy250):
     nl = _step_info(t, _com_x(sim), step)
     resp = control.step_response(result.loops["pos_x"].closed_loop, t)
     lin = _step_info(resp.time, np.squeeze(resp.outputs), 1.0)
-    # measured on SY250: rise 0.578 s vs 0.553 s, overshoot 6.65 % vs 8.35 % (20 % of 8.35 is 1.67 points;
-    # at a 5 cm step, with nothing saturating, 7.3 % vs 8.35 %). The x–y loops act on the centre of mass:
+    # measured on SY250: rise 0.574 s vs 0.553 s, overshoot 6.74 % vs 7.29 % (20 % of 7.29 is 1.46 points;
+    # at a 5 cm step, with nothing saturating, 7.26 % vs 7.29 %). The x–y loops act on the centre of mass:
     # the frame origin sits 24 mm below it and, measured there, a tilt moves it back by h·θ (a zero pair
     # at ±√(g/h), one in the right half plane), which the plant of the design does not contain.
     assert nl["RiseTime"] == pytest.approx(lin["RiseTime"], rel=0.2)
@@ -143,7 +143,7 @@ def test_hover_holds_and_impulse_is_rejected(sy250):
     assert dev.max() < 0.01  # 1 cm over 2 s
     # An angular impulse H about roll = an instantaneous Δp = H/I_xx (added to the roll-rate qvel).
     # The brief's 0.2 N·m·s gives Δp ≈ 118 rad/s on SY250 (6800 °/s, beyond the 2500 °/s crash check and
-    # the 1 N·m torque limit: the drone tumbles ~2 turns), so the linear claim is checked at 0.02 N·m·s
+    # the 0.48 N·m torque authority: the drone tumbles ~2 turns), so the linear claim is checked at 0.02 N·m·s
     # (Δp ≈ 12 rad/s, torque just saturating).
     Ixx = sim.geometry.inertia_B[0, 0]
     sim.data.qvel[3] += 0.02 / Ixx
@@ -167,18 +167,18 @@ def test_large_step_does_not_wind_up(sy250):
     status = sim.step(6000, trace_every=10)
     assert status == 0
     x = sim.trace[:, T_COL["x"]]
-    # A 10 m step is tilt-limited most of the way (55° pilot tilt = 14 m/s²). The x–y loops' output limits
+    # A 10 m step is tilt-limited most of the way (the gains' 60° tilt = 17 m/s²). The x–y loops' output limits
     # are cut to that acceleration, so a clamp would stop an integral while the tilt saturates, and the
     # integral is bounded at 0.5 m/s² (SY250's tuned x–y loop is PD: nothing to wind up). What remains is
-    # the braking being tilt-limited too: measured 12.6 % overshoot, within 4 mm at 4 s and 0.1 mm at 6 s.
+    # the braking being tilt-limited too: measured 9.3 % overshoot, within 5 mm at 4 s and 0.01 mm at 6 s.
     # Bounds asserted: 15 % overshoot, within 1 cm after 6 s.
     assert x.max() < 10.0 * 1.15
     assert abs(x[-1] - 10.0) < 0.01
 
 
 def test_full_impulse_tumbles_and_recovers(sy250):
-    # The brief's 0.2 N·m·s about roll: Δp = H/I_xx ≈ 118 rad/s on SY250. Stopping that with the 1 N·m
-    # torque limit alone takes I Δp / τ ≈ 0.2 s and ~2 turns, so it cannot be "rejected within the
+    # The brief's 0.2 N·m·s about roll: Δp = H/I_xx ≈ 118 rad/s on SY250. Stopping that with the 0.48 N·m
+    # torque authority alone takes I Δp / τ ≈ 0.4 s and several turns, so it cannot be "rejected within the
     # settling time"; what a racer's controller must do is stop the tumble, level out and return.
     vehicle, _, result = sy250
     sim = Simulator(vehicle, gains=result.gains)
@@ -194,7 +194,7 @@ def test_full_impulse_tumbles_and_recovers(sy250):
     qx, qy = tr[:, T_COL["qx"]], tr[:, T_COL["qy"]]
     tilt = np.degrees(np.arccos(np.clip(1 - 2 * (qx ** 2 + qy ** 2), -1, 1)))
     assert tilt.max() > 170.0  # it really tumbles (inverted at least once)
-    # measured on SY250: level (tilt < 5°) for good after 2.25 s, 3.6 m of height lost, back within 6 cm
+    # measured on SY250: level (tilt < 5°) for good after 3.0 s, 5.0 m of height lost, back within 5 cm
     # of the hover point after 4 s; bounds: level by 3.5 s, less than 6 m lost, within 0.2 m at the end
     assert t[np.nonzero(tilt > 5.0)[0][-1]] < 3.5
     assert tr[:, T_COL["z"]].min() > 4.0

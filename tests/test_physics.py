@@ -252,10 +252,12 @@ def test_steady_omega_solves_the_steady_motor_equations():
 def test_bench_rows_are_reproduced(row):
     # T-Motor Velox V2 2207 2550 KV + T5143S, 4S (fpv-db): the stand's own supply voltage held fixed
     u, v, i, rpm, thrust_g = row
+    # (measured: thrust +3.6 % / −4.0 %, rpm −0.9 % / +1.1 %, current −2.2 % / +2.3 %: the least-squares fit of
+    # both rows; the 45 A ESC limit is above the 34 A full-throttle row, so it changes nothing here)
     s = steady_rotor(u, v, P)
-    assert s.thrust_g == pytest.approx(thrust_g, rel=0.10)
-    assert s.rpm == pytest.approx(rpm, rel=0.05)
-    assert s.supply_current == pytest.approx(i, rel=0.10)
+    assert s.thrust_g == pytest.approx(thrust_g, rel=0.041)
+    assert s.rpm == pytest.approx(rpm, rel=0.015)
+    assert s.supply_current == pytest.approx(i, rel=0.025)
     assert s.supply_current == pytest.approx(s.duty * s.motor_current)  # power balance
 
 

@@ -14,8 +14,8 @@ import time
 
 SHOW_AFTER_S = 2.0
 """A flight shows a progress bar only once it has run this long (wall time, s)."""
-COMPILE_S = "30-60"
-"""Typical first-run compile time of the kernel on a 2-core machine, s."""
+COMPILE_S = "10"
+"""First-run compile time of the kernel, s (measured 9 s for `racemj fly` with a cold cache on the 2-core dev machine)."""
 
 
 class FlightProgress:
