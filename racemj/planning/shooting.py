@@ -54,7 +54,7 @@ class ShootingProblem:
 
 @dataclass(frozen=True)
 class ShootingSolution:
-    """IPOPT's answer: leg durations t (L,), s; states X (nx, K+1); inputs U (nu, K); status."""
+    """IPOPT's answer: leg durations t (L,), s; states X (nx, K+1); inputs U (nu, K); status; the stage's name."""
 
     t_legs: np.ndarray
     X: np.ndarray
@@ -63,6 +63,7 @@ class ShootingSolution:
     status: str
     iterations: int
     solve_time_s: float
+    name: str = ""
 
 
 def solve_shooting(prob: ShootingProblem, *, t_guess: np.ndarray, X_guess: np.ndarray, U_guess: np.ndarray,

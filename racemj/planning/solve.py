@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 
@@ -56,30 +56,12 @@ class PlannerSettings:
         return asdict(self)
 
 
-@dataclass(frozen=True)
-class StageResult:
-    """One stage's solution: leg times (L,), s; states X (nx, K+1); inputs U (nu, K); IPOPT's verdict."""
-
-    name: str
-    t_legs: np.ndarray
-    X: np.ndarray
-    U: np.ndarray
-    success: bool
-    status: str
-    iterations: int
-    solve_time_s: float
-
-    @classmethod
-    def of(cls, name: str, sol: ShootingSolution) -> "StageResult":
-        return cls(name, sol.t_legs, sol.X, sol.U, sol.success, sol.status, sol.iterations, sol.solve_time_s)
-
-
 # --- stage (a): point mass --------------------------------------------------------------------
 
 def solve_point_mass_route(start_W, targets: list[Target], *, accel_max: float, drag_per_mass: float = 0.0,
                            gravity: float = GRAVITY, nodes: int = 16, start_velocity_W=(0.0, 0.0, 0.0),
                            end_at_rest: bool = False, thrust_limit=None, mass: float = 1.0,
-                           max_iter: int = 1500, tol: float = 1e-8) -> StageResult:
+                           max_iter: int = 1500, tol: float = 1e-8) -> ShootingSolution:
     """Time-optimal point mass through ``targets`` with ``|a| ≤ accel_max`` (m/s²) beside gravity.
 
     Args:
@@ -113,7 +95,7 @@ def solve_point_mass_route(start_W, targets: list[Target], *, accel_max: float, 
     t_guess, X_guess = _straight_guess(x0[:3], targets, nodes, accel_max)
     U_guess = np.tile([[0.0], [0.0], [gravity]], (1, len(targets) * nodes))
     sol = solve_shooting(prob, t_guess=t_guess, X_guess=X_guess, U_guess=U_guess, max_iter=max_iter, tol=tol)
-    return StageResult.of("point_mass", sol)
+    return replace(sol, name="point_mass")
 
 
 def _straight_guess(start, targets, nodes, accel):
@@ -131,8 +113,8 @@ def _straight_guess(start, targets, nodes, accel):
 
 # --- stage (b): full rigid body --------------------------------------------------------------
 
-def solve_full_route(model, start_W, start_yaw: float, targets: list[Target], warm: StageResult, *,
-                     settings: PlannerSettings) -> StageResult:
+def solve_full_route(model, start_W, start_yaw: float, targets: list[Target], warm: ShootingSolution, *,
+                     settings: PlannerSettings) -> ShootingSolution:
     """Time-optimal full rigid body through ``targets``, from hover at ``start_W`` (m) heading ``start_yaw`` (rad).
 
     ``warm`` is the point-mass stage on the same legs and nodes.
@@ -160,7 +142,7 @@ def solve_full_route(model, start_W, start_yaw: float, targets: list[Target], wa
     X_guess, U_guess = _rigid_body_guess(model, warm, start_yaw, n)
     sol = solve_shooting(prob, t_guess=warm.t_legs, X_guess=X_guess, U_guess=U_guess,
                          max_iter=settings.max_iter, tol=settings.tol)
-    return StageResult.of("full", sol)
+    return replace(sol, name="full")
 
 
 def _yaw_quat(yaw: float) -> np.ndarray:
@@ -185,7 +167,7 @@ def _quat_from_matrix(R: np.ndarray) -> np.ndarray:
     return np.asarray(q, float)
 
 
-def _rigid_body_guess(model, warm: StageResult, yaw: float, n: int):
+def _rigid_body_guess(model, warm: ShootingSolution, yaw: float, n: int):
     """States and inputs from the point-mass stage: z_B along the thrust, nose as near ``yaw`` as it allows."""
     K = warm.U.shape[1]
     a = np.concatenate([warm.U, warm.U[:, -1:]], axis=1)  # thrust acceleration per node, (3, K+1)
@@ -220,7 +202,7 @@ def _rigid_body_guess(model, warm: StageResult, yaw: float, n: int):
 
 # --- both stages ----------------------------------------------------------------------------
 
-def plan_stages(model, track, laps: int, settings: PlannerSettings) -> tuple[list[Target], StageResult, StageResult]:
+def plan_stages(model, track, laps: int, settings: PlannerSettings) -> tuple[list[Target], ShootingSolution, ShootingSolution]:
     """Run stage (a) then stage (b) for ``laps`` laps of ``track``, from hover at the start pose.
 
     Raises:
