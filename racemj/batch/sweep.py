@@ -315,7 +315,7 @@ def compute_run(spec: RunSpec) -> tuple[str, Episode | dict]:
                              "wheelbase_rear_mm": af.wheelbase_rear * 1e3, "mass_g": sim.geometry.mass * 1e3,
                              "trace_rows": int(episode.trace.shape[0])}
         result = replace(episode.result, extra={**episode.result.extra, "run": run})
-        return "ok", Episode(result=result, trace=episode.trace, columns=episode.columns)
+        return "ok", replace(episode, result=result)
     except Exception as exc:  # a failed run is a result; KeyboardInterrupt goes on up
         return "error", error_summary(spec, exc)
 

@@ -20,7 +20,6 @@ import mujoco
 import numpy as np
 
 from ..errors import RacemjError
-from ..sim.state import T_COL
 
 CAMERAS = ("fpv", "chase", "top", "overview")
 """``top`` follows the drone from :data:`TOP_HEIGHT_M` above, north up; ``overview`` is fixed over the whole track."""
@@ -190,14 +189,13 @@ class _FrameObserver:
     def on_chunk(self, sim, trace: np.ndarray) -> None:
         if trace.shape[0] == 0:
             return
-        rows = trace if self.prev is None else np.vstack([self.prev[None, :], trace])
+        rows = trace if self.prev is None else np.concatenate([self.prev[None], trace])
         if self.prev is None:
             self.t0 = 0.0  # frames at k/fps of simulated time since reset (the first trace row closes 0 → 1/trace_hz)
-        dt = np.diff(rows[:, 0], prepend=rows[0, 0])
-        omega = rows[:, T_COL["omega1"]:T_COL["omega1"] + 4]
-        angles = self.angle + np.cumsum(omega * dt[:, None], axis=0)
+        t = rows["t"]
+        dt = np.diff(t, prepend=t[0])
+        angles = self.angle + np.cumsum(rows["omega"] * dt[:, None], axis=0)
         self.angle = angles[-1]
-        t = rows[:, 0]
         while self.n_max is None or self.frames < self.n_max:
             tf = self.t0 + self.frames / self.fps
             if tf > t[-1] + 1e-9:
@@ -211,8 +209,11 @@ class _FrameObserver:
 
     def _render(self, sim, r0, r1, a, rotor_angle, tf) -> None:
         d = self.data
-        d.qpos[0:3] = (1 - a) * r0[T_COL["x"]:T_COL["x"] + 3] + a * r1[T_COL["x"]:T_COL["x"] + 3]
-        q0, q1 = r0[T_COL["qw"]:T_COL["qw"] + 4], r1[T_COL["qw"]:T_COL["qw"] + 4]
+        p0 = np.array([r0["x"], r0["y"], r0["z"]])
+        p1 = np.array([r1["x"], r1["y"], r1["z"]])
+        d.qpos[0:3] = (1 - a) * p0 + a * p1
+        q0 = np.array([r0["qw"], r0["qx"], r0["qy"], r0["qz"]])
+        q1 = np.array([r1["qw"], r1["qx"], r1["qy"], r1["qz"]])
         q1 = q1 if q0 @ q1 >= 0 else -q1
         q = (1 - a) * q0 + a * q1
         d.qpos[3:7] = q / np.linalg.norm(q)
@@ -223,7 +224,7 @@ class _FrameObserver:
         frame = self.renderer.render()
         if self.osd:
             row = r0 if a < 0.5 else r1
-            frame = _osd(frame, float(row[T_COL["speed"]]), _lap_clock(sim, tf), float(row[T_COL["vbatt"]]), self.cells)
+            frame = _osd(frame, float(row["speed"]), _lap_clock(sim, tf), float(row["vbatt"]), self.cells)
         self.writer.append_data(frame)
         if self.still_time is not None and self.still is None and tf >= self.still_time:
             self.still, self.still_t = frame.copy(), tf

@@ -20,7 +20,7 @@ from ..guidance.params import PilotParams
 from ..tracks.track import Track
 from ..vehicle import Vehicle
 from .simulator import Simulator
-from .state import T_COL, TRACE_COLUMNS, ExitStatus, Mode
+from .state import TRACE, TRACE_COLUMNS, ExitStatus, Mode, trace_column, trace_matrix
 
 SATURATION_WARNING = 0.2
 """Fraction of a run's time with the mixer saturated above which the summary carries a warning."""
@@ -30,7 +30,8 @@ class Observer(Protocol):
     """Hooks the runner calls between compiled chunks (never inside the step)."""
 
     def on_reset(self, sim: Simulator) -> None: ...
-    def on_chunk(self, sim: Simulator, trace: np.ndarray) -> None: ...
+    def on_chunk(self, sim: Simulator, rows: np.ndarray) -> None:
+        """``rows``: the chunk's :data:`~racemj.sim.state.TRACE` records (read them by name)."""
     def on_end(self, sim: Simulator, result: EpisodeResult) -> None: ...
 
 
@@ -132,14 +133,20 @@ def _json_safe(obj):
 
 @dataclass
 class Episode:
-    """A finished run: its result and its trace (columns of :data:`TRACE_COLUMNS`, rows at ``trace_hz``)."""
+    """A finished run: its result and its trace, :data:`~racemj.sim.state.TRACE` records at ``trace_hz``."""
 
     result: EpisodeResult
-    trace: np.ndarray
+    records: np.ndarray
     columns: tuple[str, ...] = tuple(TRACE_COLUMNS)
 
+    @property
+    def trace(self) -> np.ndarray:
+        """The trace as a float matrix (rows × :data:`~racemj.sim.state.TRACE_COLUMNS`), a view of the records."""
+        return trace_matrix(self.records)
+
     def column(self, name: str) -> np.ndarray:
-        return self.trace[:, T_COL[name]]
+        """A trace column by name (``"x"``, ``"thrust"`` (n, 4), ``"thrust1"``): :func:`~racemj.sim.state.trace_column`."""
+        return trace_column(self.records, name)
 
 
 def default_timeout(track: Track) -> float:
@@ -182,14 +189,14 @@ def fly(vehicle: Vehicle, track: Track, *, gains: CascadeGains | None = None, pi
     status = ExitStatus.RUNNING
     while status == ExitStatus.RUNNING:
         status = sim.step(chunk, trace_every=every)
-        traces.append(sim.trace.copy())
+        traces.append(sim.trace_records.copy())
         for obs in observers:
             obs.on_chunk(sim, traces[-1])
-    trace = np.concatenate(traces) if traces else np.zeros((0, len(TRACE_COLUMNS)))
+    records = np.concatenate(traces) if traces else TRACE.zeros(0)
     result = summarize(sim, track, ExitStatus(status))
     for obs in observers:
         obs.on_end(sim, result)
-    return Episode(result=result, trace=trace)
+    return Episode(result=result, records=records)
 
 
 def summarize(sim: Simulator, track: Track, status: ExitStatus) -> EpisodeResult:

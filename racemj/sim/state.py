@@ -263,6 +263,28 @@ T_COL = {name: i for i, name in enumerate(TRACE_COLUMNS)}
 """Column index of each name in :func:`trace_matrix`."""
 
 
+def _flat_index() -> dict[str, tuple[str, int | None]]:
+    out: dict[str, tuple[str, int | None]] = {}
+    for f in TRACE.fields:
+        if f.shape:
+            out.update({f"{f.name}{j + 1}": (f.name, j) for j in range(f.shape[0])})
+        out[f.name] = (f.name, None)
+    return out
+
+
+_TRACE_NAMES = _flat_index()
+
+
+def trace_column(rows: np.ndarray, name: str) -> np.ndarray:
+    """A column of :data:`TRACE` records by name: a field (``"x"``, ``"thrust"`` → (n, 4)) or a flat motor
+    column (``"thrust1"`` → motor 1, as in ``trace.parquet``)."""
+    try:
+        field, j = _TRACE_NAMES[name]
+    except KeyError:
+        raise KeyError(f"trace has no column {name!r}; columns: {', '.join(TRACE_COLUMNS)}") from None
+    return rows[field] if j is None else rows[field][:, j]
+
+
 def trace_matrix(rows: np.ndarray) -> np.ndarray:
     """The trace records as a float64 matrix (rows, len(TRACE_COLUMNS)), a view, columns :data:`TRACE_COLUMNS`."""
     return rows.view(np.float64).reshape(len(rows), len(TRACE_COLUMNS))

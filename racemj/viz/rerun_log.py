@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import RacemjError
-from ..sim.state import T_COL
+from ..sim.state import trace_column
 
 TRAIL_S = 3.0
 """Length of the drawn trail, s of flight."""
@@ -172,10 +172,10 @@ class RerunObserver:
         if n == 0:
             return
         if self._trail_n is None:
-            dt_row = float(trace[1, 0] - trace[0, 0]) if n > 1 else sim.dt
+            dt_row = float(trace["t"][1] - trace["t"][0]) if n > 1 else sim.dt
             self._dt_row = dt_row if dt_row > 0 else sim.dt
             self._trail_n = max(2, round(TRAIL_S / (self._dt_row * self.decimate)))
-        omega = trace[:, T_COL["omega1"]:T_COL["omega1"] + 4]
+        omega = trace["omega"]
         angles = self._angle + np.cumsum(omega * self._spin * self._dt_row, axis=0)
         self._angle = np.mod(angles[-1], 2 * math.pi)
         first = (-self._row) % self.decimate
@@ -186,9 +186,9 @@ class RerunObserver:
         rows = trace[idx]
         self.samples += idx.size
         rec = self.rec
-        times = [rr.TimeColumn("sim_time", duration=rows[:, 0])]
-        pos = rows[:, T_COL["x"]:T_COL["x"] + 3]
-        quat_xyzw = rows[:, [T_COL["qx"], T_COL["qy"], T_COL["qz"], T_COL["qw"]]]
+        times = [rr.TimeColumn("sim_time", duration=rows["t"])]
+        pos = np.column_stack([rows["x"], rows["y"], rows["z"]])
+        quat_xyzw = np.column_stack([rows["qx"], rows["qy"], rows["qz"], rows["qw"]])
         rec.send_columns("world/drone", indexes=times,
                          columns=rr.Transform3D.columns(translation=pos, quaternion=quat_xyzw))
         half = 0.5 * np.mod(angles[idx], 2 * math.pi)
@@ -206,14 +206,14 @@ class RerunObserver:
         rec.send_columns("world/trail", indexes=times,
                          columns=rr.Points3D.columns(positions=flat).partition(lengths))
         self._trail = hist[-self._trail_n:]
-        target = np.clip(rows[:, T_COL["target"]].astype(int), 0, len(self._waypoints) - 1)
+        target = np.clip(rows["target"].astype(int), 0, len(self._waypoints) - 1)
         rec.send_columns("world/target", indexes=times,
                          columns=rr.Points3D.columns(positions=self._waypoints[target]))
         for key, _title, series in _panels():
             for name, col, scale in series:
                 rec.send_columns(f"plots/{key}/{name}", indexes=times,
-                                 columns=rr.Scalars.columns(scalars=rows[:, T_COL[col]] * scale))
-        volt = rows[:, T_COL["voltage1"]:T_COL["voltage1"] + 4]
+                                 columns=rr.Scalars.columns(scalars=trace_column(rows, col) * scale))
+        volt = rows["voltage"]
         for j in range(4):
             rec.send_columns(f"plots/effort/m{j + 1}", indexes=times,
                              columns=rr.Scalars.columns(scalars=volt[:, j] - self._hover_v[j]))
