@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 from ..errors import RacemjError
-from .common import add_quiet, add_run_flags
+from .common import add_quiet, add_run_flags, number
 
 DEFAULT_AIRFRAME = "SY250"
 DEFAULT_TRACK = "square"
@@ -124,6 +124,20 @@ def cmd_fly(args) -> int:
         _check_connect(args.connect)
     if args.rerun and not args.connect:
         _check_display()
+    if args.sticks is None:
+        for flag, value in (("--rates", args.rates), ("--stick-mode", args.stick_mode), ("--stick-rate", args.stick_rate),
+                            ("--hold", args.hold or None), ("--angle-limit", args.angle_limit)):
+            if value is not None:
+                raise RacemjError(f"{flag}: only with --sticks FILE.csv (recorded sticks fly instead of the pilot)")
+    elif args.pilot:
+        raise RacemjError("--pilot: not with --sticks (the recorded sticks fly, not the pilot)")
+    if args.sticks is not None:
+        from ..control.rates import default_rates, load_rates
+        from ..guidance.sticks import load_sticks
+
+        profile = load_rates(args.rates) if args.rates else default_rates()
+        rate = args.stick_rate or 250.0
+        sticks = load_sticks(args.sticks, rate, hold=args.hold)
     vehicle, track, gains, pilot = load_run_inputs(args)
     out = check_output_dir(args.out or Path("runs") / f"{vehicle.name}-{track.name}")
     if args.save:
@@ -137,7 +151,13 @@ def cmd_fly(args) -> int:
             from ..viz.rerun_log import RerunObserver
 
             observers.append(RerunObserver(save=rrd, spawn=args.rerun and not args.connect, connect=args.connect))
-        episode = fly(vehicle, track, gains=gains, pilot=pilot, timeout_s=timeout, observers=tuple(observers))
+        if args.sticks is not None:
+            from ..envs.sticks import ANGLE_LIMIT_DEG, fly_sticks
+
+            episode = fly_sticks(vehicle, track, sticks, rate, profile=profile, mode=args.stick_mode or "acro",
+                                 angle_limit_deg=args.angle_limit or ANGLE_LIMIT_DEG, gains=gains).episode
+        else:
+            episode = fly(vehicle, track, gains=gains, pilot=pilot, timeout_s=timeout, observers=tuple(observers))
     paths = save_episode(episode, out)
     if args.plot:
         from ..viz.plots import plot_effort_thrust, plot_lap_top_view
@@ -150,6 +170,10 @@ def cmd_fly(args) -> int:
             print(f"racemj: warning: {w}", file=sys.stderr)
     else:
         print(format_result(episode.result))
+        if args.sticks is not None:
+            x = episode.result.extra
+            print(f"sticks ({x['stick_mode']}, {x['stick_rate_hz']:g} Hz, {x['stick_samples_flown']} samples flown): "
+                  f"{x['gate_passes']} of {x['gate_passes_for_laps']} gate passes (the start gate counts twice)")
         print("wrote " + ", ".join(str(p) for p in paths.values()) + (f", {args.save}" if args.save else ""))
     return 0 if episode.result.status == ExitStatus.COMPLETED else 1
 
@@ -201,6 +225,15 @@ def register(sub) -> None:
     p.add_argument("--rerun", action="store_true", help="stream to a rerun viewer (spawned; needs a display)")
     p.add_argument("--connect", metavar="ADDR", help="stream to a running rerun viewer, e.g. rerun+http://127.0.0.1:9876/proxy")
     p.add_argument("--save", metavar="FILE", help="write a rerun recording (.rrd) for `racemj replay`")
+    g = p.add_argument_group("flying recorded Betaflight sticks (instead of the pilot)")
+    g.add_argument("--sticks", metavar="FILE", help="stick CSV: time_s,throttle,roll,pitch,yaw (see racemj.guidance.sticks)")
+    g.add_argument("--rates", metavar="FILE", help="Betaflight rates profile YAML (default racemj/control/default_rates.yaml)")
+    g.add_argument("--stick-mode", choices=("acro", "angle"), help="acro: body rates (default); angle: roll/pitch angles")
+    g.add_argument("--stick-rate", type=lambda t: number(t, "a rate in Hz > 0"), metavar="HZ",
+                   help="resample the sticks to this rate and step the simulator once per sample (default 250 Hz)")
+    g.add_argument("--hold", action="store_true", help="sample-and-hold resampling instead of linear interpolation")
+    g.add_argument("--angle-limit", type=lambda t: number(t, "degrees > 0"), metavar="DEG",
+                   help="angle mode: roll/pitch at full stick, degrees (default 55, Betaflight's level_angle_limit)")
     add_quiet(p)
     p.set_defaults(func=cmd_fly)
 
