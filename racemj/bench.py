@@ -149,12 +149,14 @@ def bench_observers(airframe: str = "SY250", track: str = "square", repeats: int
 
 
 def format_bench(res: dict) -> str:
-    lines = [f"racemj benchmark — {res['airframe']} on {res['track']}, {res['steps']} steps, best of 3"]
-    for key in ("bare_mj_step_python_loop", "bare_mj_step_compiled_loop", "open_loop_propulsion", "full_stack"):
-        lines.append(f"  {key:<28} {res[key]:>12,.0f} steps/s")
-    lines.append(f"  full stack / bare mj_step     {res['ratio_full_to_bare']:.2f}")
-    lines.append(f"  open loop / bare mj_step      {res['ratio_open_loop_to_bare']:.2f}")
-    lines.append(f"  real-time factor              {res['real_time_factor']:.0f}×")
+    lines = [f"racemj benchmark — {res['airframe']} on {res['track']}" + (f", {res['steps']} steps, best of 3"
+                                                                          if "steps" in res else "")]
+    if "full_stack" in res:
+        for key in ("bare_mj_step_python_loop", "bare_mj_step_compiled_loop", "open_loop_propulsion", "full_stack"):
+            lines.append(f"  {key:<28} {res[key]:>12,.0f} steps/s")
+        lines.append(f"  full stack / bare mj_step     {res['ratio_full_to_bare']:.2f}")
+        lines.append(f"  open loop / bare mj_step      {res['ratio_open_loop_to_bare']:.2f}")
+        lines.append(f"  real-time factor              {res['real_time_factor']:.0f}×")
     if "lap_wall_s_none" in res:
         lines.append(f"  one lap ({res['lap_sim_time_s']:.2f} s simulated, {res['lap_chunks']} compiled chunks), "
                      f"best of {res['lap_repeats']}:")
@@ -165,7 +167,92 @@ def format_bench(res: dict) -> str:
             lines.append(f"    {label:<26} {res[f'lap_wall_s_{name}'] * 1e3:8.1f} ms  "
                          f"{res[f'lap_sim_per_wall_{name}']:6.0f} sim-s/s{extra}")
         lines.append(f"    .rrd size                  {res['rrd_bytes'] / 1e6:8.2f} MB")
+    if "batch_speedup" in res:
+        lines.append(f"  batch of {res['batch_n']} drones on {res['batch_workers']} threads "
+                     f"({res['batch_cpu_count']} CPUs), {res['batch_steps_per_call']} steps per call:")
+        lines.append(f"    one drone alone            {res['single_drone_steps_per_s']:>12,.0f} drone-steps/s")
+        lines.append(f"    {res['batch_n']} drones batched          {res['batch_drone_steps_per_s']:>12,.0f} drone-steps/s"
+                     f"  speedup {res['batch_speedup']:.2f}×")
+        lines.append(f"    racemj/Race-v0             {res['env_steps_per_s_single']:>12,.0f} env-steps/s (10 ms each)")
+        lines.append(f"    vector env, {res['env_vector_n']} envs         {res['env_steps_per_s_vector']:>12,.0f} env-steps/s")
     for key, value in res.items():
         if key.startswith("sweep"):
             lines.append(f"  {key:<28} {value}")
     return "\n".join(lines)
+
+
+def bench_batch(n: int = 8, airframe: str = "SY250", track: str = "square", steps: int = 20_000,
+                steps_per_call: int = 1000, repeats: int = 3, env_steps: int = 2000) -> dict:
+    """Drone-steps per second of ``n`` drones batched on threads (:class:`racemj.envs.batch.BatchStepper`)
+    against one drone alone, in this process; and env-steps per second of ``racemj/Race-v0`` alone and of
+    the vector env with ``n`` sub-environments (rates mode, hover action, 10 ms control period).
+
+    Every drone flies the full stack (pilot mode, exit checks off: timing, not racing), ``steps`` physics
+    steps per measurement in compiled calls of ``steps_per_call`` steps; best of ``repeats``, the single and
+    the batched measurement interleaved so that drift in the machine's speed hits both alike.
+    ``batch_speedup`` = batched drone-steps/s ÷ single drone-steps/s (ideal: min(n, cores)).
+    """
+    import os
+
+    from .envs.batch import BatchStepper
+
+    vehicle, trk = load_vehicle(airframe), load_track(track)
+    sims = [Simulator(vehicle, track=trk) for _ in range(n)]
+
+    def prepare(group):
+        for s in group:
+            s.reset(trk.start_position_W, trk.start_yaw)
+            s.set_command(Mode.PILOT)
+            s.set_check_exit(False)
+
+    stepper = BatchStepper(sims)
+    calls = max(1, steps // steps_per_call)
+    prepare(sims)
+    stepper.step(100)  # warm-up: numba caches, MuJoCo buffers, thread start
+    best_single, best_batch = 0.0, 0.0
+    for _ in range(repeats):
+        prepare(sims[:1])
+        t0 = time.perf_counter()
+        for _ in range(calls):
+            sims[0].step(steps_per_call)
+        best_single = max(best_single, calls * steps_per_call / (time.perf_counter() - t0))
+        prepare(sims)
+        t0 = time.perf_counter()
+        for _ in range(calls):
+            stepper.step(steps_per_call)
+        best_batch = max(best_batch, n * calls * steps_per_call / (time.perf_counter() - t0))
+    stepper.close()
+    out = {"batch_n": n, "batch_workers": stepper.workers, "batch_cpu_count": os.cpu_count(),
+           "batch_steps_per_call": steps_per_call, "single_drone_steps_per_s": best_single,
+           "batch_drone_steps_per_s": best_batch, "batch_speedup": best_batch / best_single}
+    out.update(bench_env(n, airframe, track, env_steps))
+    return out
+
+
+def bench_env(n: int = 8, airframe: str = "SY250", track: str = "square", env_steps: int = 2000) -> dict:
+    """Env-steps per second of one ``racemj/Race-v0`` and of ``racemj/RaceVec-v0`` with ``n`` sub-envs
+    (rates mode, hover action, 10 ms control period, next-step autoreset every 2 s of simulated time)."""
+    import gymnasium as gym
+
+    import racemj.envs  # noqa: F401 - registers the environments
+
+    env = gym.make("racemj/Race-v0", airframe=airframe, track=track, max_episode_s=2.0).unwrapped
+    a = env.core.hover_action
+    env.reset(seed=0)
+    t0 = time.perf_counter()
+    for _ in range(env_steps):
+        _, _, te, tr, _ = env.step(a)
+        if te or tr:
+            env.reset()
+    single = env_steps / (time.perf_counter() - t0)
+    venv = gym.make_vec("racemj/Race-v0", num_envs=n, vectorization_mode="vector_entry_point", airframe=airframe,
+                        track=track, max_episode_s=2.0)
+    acts = np.tile(a, (n, 1))
+    venv.reset(seed=0)
+    calls = max(1, env_steps // n)
+    t0 = time.perf_counter()
+    for _ in range(calls):
+        venv.step(acts)
+    vec = n * calls / (time.perf_counter() - t0)
+    venv.close()
+    return {"env_steps_per_s_single": single, "env_steps_per_s_vector": vec, "env_vector_n": n}

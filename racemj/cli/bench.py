@@ -8,8 +8,15 @@ import json
 def cmd_bench(args) -> int:
     from ..bench import bench_step, format_bench
 
-    res = bench_step(args.airframe, args.track, steps=args.steps)
-    if not args.no_observers:
+    if args.batch and args.batch_only:
+        res = {"airframe": args.airframe, "track": args.track}
+    else:
+        res = bench_step(args.airframe, args.track, steps=args.steps)
+    if args.batch:
+        from ..bench import bench_batch
+
+        res.update(bench_batch(args.batch, args.airframe, args.track))
+    if not args.no_observers and not (args.batch and args.batch_only):
         from ..bench import bench_observers
 
         res.update(bench_observers(args.airframe, args.track))
@@ -36,5 +43,9 @@ def register(sub) -> None:
                    help="physics steps per step-rate measurement (default 200000)")
     p.add_argument("--sweep", action="store_true", help="also time the full 15 airframes × 5 tracks sweep")
     p.add_argument("--no-observers", action="store_true", help="skip the one-lap observer-cost measurement")
+    p.add_argument("--batch", type=positive_int, metavar="N",
+                   help="also time N drones stepped together on threads against one alone (batch_speedup) and "
+                        "the Gymnasium env and vector env (env-steps/s)")
+    p.add_argument("--batch-only", action="store_true", help="with --batch: only the batch and env measurements")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     p.set_defaults(func=cmd_bench)

@@ -1,0 +1,214 @@
+"""Gymnasium env, vector env, batched stepper, recorded-stick replay, sticks CLI errors, learning smoke test."""
+
+from __future__ import annotations
+
+import warnings
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import racemj.envs  # noqa: F401 - registers the environments
+from racemj.envs.batch import BatchStepper
+from racemj.sim.state import Mode
+
+DATA = Path(__file__).parent / "data"
+
+
+@pytest.mark.parametrize("mode", ["rates", "attitude", "sticks"])
+def test_check_env(mode):
+    from gymnasium.utils.env_checker import check_env
+
+    env = gym.make("racemj/Race-v0", airframe="SY250", track="square", action_mode=mode)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the checker's advice on unbounded / non-normalised boxes
+        check_env(env.unwrapped, skip_render_check=True)
+    obs, _ = env.reset(seed=0)
+    assert obs["quat"][0] == pytest.approx(1.0, abs=0.01)  # [w, x, y, z], near level with a small yaw
+    assert obs["gates_pos"].shape == (4, 3) and obs["target_gate"] == 0
+
+
+def _episode(env, seed, steps=150):
+    obs, _ = env.reset(seed=seed)
+    hover = env.unwrapped.core.hover_action
+    rng = np.random.default_rng(7)
+    out = [obs["pos"].copy()]
+    rewards = []
+    for _ in range(steps):
+        a = hover + np.array([0.5, 0.3, 0.3, 0.3], np.float32) * rng.standard_normal(4).astype(np.float32)
+        obs, r, te, tr, _ = env.step(a)
+        out.append(obs["pos"].copy())
+        rewards.append(r)
+        if te or tr:
+            break
+    return np.array(out), np.array(rewards)
+
+
+def test_same_seed_same_episode_and_seed_moves_start():
+    env = gym.make("racemj/Race-v0")
+    a1, r1 = _episode(env, 3)
+    a2, r2 = _episode(env, 3)
+    assert np.array_equal(a1, a2) and np.array_equal(r1, r2)  # bit for bit
+    b, _ = _episode(env, 4, steps=1)
+    assert not np.array_equal(b[0], a1[0])
+    for start in (a1[0], b[0]):  # start noise ±0.1 m per axis about the track's start (documented default)
+        assert np.max(np.abs(start - np.array([-3.0, 0.0, 2.0]))) <= 0.1 + 1e-6
+
+
+def test_gate_reward_and_crash_terminate():
+    env = gym.make("racemj/Race-v0", action_mode="attitude", start_noise_m=0.0, start_noise_yaw_deg=0.0)
+    env.reset(seed=0)
+    core = env.unwrapped.core
+    # pitch nose-down 15° with a little more than the weight: flies forward through gate 1 (3 m ahead)
+    a = np.array([core.sim.geometry.mass * 9.81 / np.cos(np.radians(15)), 0.0, np.radians(15), 0.0], np.float32)
+    total, passed = 0.0, 0
+    for _ in range(300):
+        obs, r, te, tr, info = env.step(a)
+        total += r
+        if info["gates_passed"] and not passed:
+            passed = 1
+            assert r > 9.0  # +10 for the gate, progress of one step ≈ 0
+            assert obs["gates_visited"][0] == 1 and obs["target_gate"] == 1
+        if te:
+            break
+    assert passed
+    thrust_off = np.array([0.0, 0.0, 0.0, 0.0], np.float32)
+    env.reset(seed=0)
+    for _ in range(300):
+        _, r, te, tr, info = env.step(thrust_off)
+        if te:
+            break
+    assert te and info["status"] == "crash_ground" and r < -9.0
+
+
+def test_vector_env_steps_and_autoresets():
+    venv = gym.make_vec("racemj/Race-v0", num_envs=8, vectorization_mode="vector_entry_point", max_episode_s=0.3)
+    assert venv.metadata["autoreset_mode"] == gym.vector.AutoresetMode.NEXT_STEP
+    obs, _ = venv.reset(seed=11)
+    assert obs["pos"].shape == (8, 3) and obs["gates_pos"].shape == (8, 4, 3)
+    assert venv.observation_space.contains(obs)
+    hover = np.tile(venv.cores[0].hover_action, (8, 1))
+    for k in range(30):
+        obs, r, te, tr, _ = venv.step(hover)
+    assert tr.all() and not te.any()  # 30 steps of 10 ms = 0.3 s
+    start = obs["pos"].copy()
+    obs, r, te, tr, _ = venv.step(hover)  # next-step autoreset: reset observations, reward 0
+    assert np.array_equal(r, np.zeros(8)) and not (te | tr).any()
+    assert np.max(np.abs(obs["pos"] - start)) > 0  # back at the (noisy) start
+    # sub-env i equals a single env seeded 11 + i
+    single = gym.make("racemj/Race-v0", max_episode_s=0.3).unwrapped
+    venv.reset(seed=11)
+    o1, _ = single.reset(seed=13)
+    v_obs = None
+    for _ in range(5):
+        v_obs, *_ = venv.step(hover)
+        o1, *_ = single.step(hover[2])
+    assert np.array_equal(v_obs["pos"][2], o1["pos"])
+    venv.close()
+
+
+def test_batch_equals_sequential_bit_for_bit():
+    from racemj.sim.simulator import Simulator
+    from racemj.tracks import load_track
+    from racemj.vehicle import load_vehicle
+
+    track = load_track("square")
+    frames = ["SY250", "NSY230", "HS210", "SY250"]  # different airframes in one batch
+    def make():
+        sims = [Simulator(load_vehicle(f), track=track) for f in frames]
+        for s in sims:
+            s.reset(track.start_position_W, track.start_yaw)
+            s.set_command(Mode.PILOT)
+        return sims
+    a, b = make(), make()
+    with BatchStepper(a, workers=2) as stepper:
+        for _ in range(3):
+            stepper.step(400)
+    for s in b:
+        for _ in range(3):
+            s.step(400)
+    for x, y in zip(a, b):
+        assert np.array_equal(x.data.qpos, y.data.qpos) and np.array_equal(x.data.qvel, y.data.qvel)
+        assert x.S.tobytes() == y.S.tobytes() and x.M.tobytes() == y.M.tobytes()
+
+
+def test_acro_replay_of_recorded_square_sticks():
+    """Open-loop replay of the pilot's lap as sticks (tests/data, 100 Hz, sample-and-hold at the file's rate).
+
+    Measured on the 2-core dev box: gates 1–4 pass (4 of the lap's 5 passes); the last pass, back through the
+    start gate after the second 50 m straight, is missed — open-loop sticks drift (attitude errors integrate
+    into position). The first two gates are passed at the pilot's times (0.94 s, 1.78 s) within 0.1 s.
+    """
+    from racemj.control.rates import load_rates
+    from racemj.envs.sticks import fly_sticks
+    from racemj.guidance.sticks import load_sticks
+    from racemj.tracks import load_track
+    from racemj.vehicle import load_vehicle
+
+    sticks = load_sticks(DATA / "square_lap_sticks.csv", 100.0, hold=True)
+    run = fly_sticks(load_vehicle("SY250"), load_track("square"), sticks, 100.0,
+                     profile=load_rates(DATA / "square_lap_rates.yaml"))
+    assert run.passes >= 4  # gates 1, 2, 3, 4 (the recording's 4 of 5; see the docstring)
+    t = run.episode.result.pass_times_s
+    assert t[0] == pytest.approx(0.94, abs=0.1) and t[1] == pytest.approx(1.78, abs=0.1)
+
+
+@pytest.mark.parametrize("content, expect", [
+    (None, "cannot read file"),
+    ("time_s,throttle,roll,pitch\n0,0.2,0,0\n", "a column yaw or yaw_us"),
+    ("time_s,throttle,roll,pitch,yaw,aux\n0,0.2,0,0,0,1\n", "unknown column"),
+    ("time_s,throttle,roll,pitch,yaw\n0,1.5,0,0,0\n", "a normalised throttle 0..1"),
+    ("time_s,throttle,roll,pitch,yaw\n0,0.2,0,0,0\n0,0.2,0,0,0\n", "strictly increasing"),
+])
+def test_sticks_cli_bad_input(tmp_path, capsys, content, expect):
+    from racemj.cli import main
+
+    path = tmp_path / "sticks.csv"
+    if content is not None:
+        path.write_text(content)
+    rc = main(["fly", "SY250", "square", "--sticks", str(path), "--out", str(tmp_path / "out"), "-q"])
+    err = capsys.readouterr().err
+    assert rc == 2 and expect in err and "Traceback" not in err
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("argv, expect", [
+    (["--rates", "x.yaml"], "only with --sticks"),
+    (["--sticks", str(DATA / "square_lap_sticks.csv"), "--stick-rate", "300"], "divides the physics rate"),
+    (["--sticks", str(DATA / "square_lap_sticks.csv"), "--stick-mode", "horizon"], "invalid choice"),
+])
+def test_sticks_cli_bad_flags(tmp_path, capsys, argv, expect):
+    from racemj.cli import main
+
+    rc = main(["fly", "SY250", "square", *argv, "--out", str(tmp_path / "out"), "-q"])
+    assert rc == 2 and expect in capsys.readouterr().err
+
+
+def test_rates_inverse_and_throttle_map_round_trip():
+    from racemj.control.rates import default_rates, stick_setpoints
+    from racemj.envs.sticks import ThrottleMap, sticks_from_rates
+    from racemj.sim.simulator import Simulator
+    from racemj.vehicle import load_vehicle
+
+    prof = default_rates()
+    st = np.random.default_rng(0).uniform(-1, 1, (50, 4))
+    back = sticks_from_rates(stick_setpoints(st, prof), prof)
+    assert np.allclose(back, st[:, 1:], atol=1e-12)
+    tm = ThrottleMap(Simulator(load_vehicle("SY250")), prof)
+    for t in (0.0, 0.2, 0.7):
+        assert tm.throttle(tm.collective(t, 16.0), 16.0) == pytest.approx(t, abs=1e-9)
+    assert tm.collective(0.0, 16.0) > 0  # digital idle: props spin at zero throttle
+
+
+def test_learning_smoke():
+    """A few thousand env steps of CEM beat uniformly random actions (seeded, so repeatable)."""
+    from racemj.envs.learn import cem, evaluate, random_policy_return
+
+    venv = gym.make_vec("racemj/Race-v0", num_envs=8, vectorization_mode="vector_entry_point", max_episode_s=1.5)
+    baseline = random_policy_return(venv, 0, 150)
+    res = cem(venv, iterations=4, elite=2, seed=0, episode_s=1.5)
+    assert res.curve[-1]["env_steps"] <= 8 * 150 * 4
+    ret, _ = evaluate(venv, res.mean, 0, 1.5)
+    assert ret > baseline + 1.0  # random actions tumble and crash (−10); the learned mean policy does not
+    venv.close()
