@@ -55,7 +55,7 @@ from ..control.rates import (
 )
 from ..errors import RacemjError, config_error
 from ..physics.steady import max_steady_speed, throttle_for_thrust
-from ..sim.state import T_COL, TRACE_COLUMNS, ExitStatus, Mode
+from ..sim.state import TRACE, ExitStatus, Mode
 from .progress import GateProgress
 
 ANGLE_LIMIT_DEG = 55.0
@@ -248,7 +248,7 @@ def fly_sticks(vehicle, track, sticks: np.ndarray, rate_hz: float, *, profile: R
         commander.command(sticks[k], dt_stick)
         status = ExitStatus(sim.step(n, trace_every=every))
         if sim.trace_records.shape[0]:
-            traces.append(sim.trace.copy())
+            traces.append(sim.trace_records.copy())
         p1 = sim.data.qpos[0:3]
         progress.update(p0, p1, sim.time)
         p0[:] = p1
@@ -264,12 +264,12 @@ def fly_sticks(vehicle, track, sticks: np.ndarray, rate_hz: float, *, profile: R
     sim.splits[: len(times)] = times
     sim.S[0]["passed"] = len(times)
     result = summarize(sim, track, status)
-    trace = np.concatenate(traces) if traces else np.zeros((0, len(TRACE_COLUMNS)))
+    records = np.concatenate(traces) if traces else TRACE.zeros(0)
     extra = {"stick_mode": mode, "stick_rate_hz": rate_hz, "stick_samples_flown": k + 1,
              "gate_passes": progress.passed, "gate_passes_for_laps": goal}
     result = dataclasses.replace(result, gate_misses=progress.misses)
     result.extra.update(extra)
-    return StickRun(episode=Episode(result=result, trace=trace), passes=progress.passed, misses=progress.misses,
+    return StickRun(episode=Episode(result=result, records=records), passes=progress.passed, misses=progress.misses,
                     samples_flown=k + 1, stick_rate_hz=rate_hz)
 
 
@@ -291,19 +291,21 @@ def record_pilot_sticks(vehicle, track, rate_hz: float = 100.0, *, profile: Rate
     profile = profile or default_rates()
     sim = Simulator(vehicle, gains=gains, track=track)
     episode = fly(vehicle, track, sim=sim, trace_hz=1.0 / sim.dt)
-    tr = episode.trace
+    rec = episode.records
     per = steps_per_stick(sim.dt, rate_hz)
     tail = round(tail_s * rate_hz) * per
-    rows = (len(tr) // per) * per
-    rows = min(rows, len(tr))
-    # pad the end with the last row (the drone flies on a little after the lap: held sticks)
-    body = tr[:rows]
-    if tail:
-        body = np.concatenate([body, np.repeat(body[-1:], tail, axis=0)])
-    blocks = body.reshape(-1, per, body.shape[1]).mean(axis=1)
-    rates = blocks[:, [T_COL["p_ref"], T_COL["q_ref"], T_COL["r_ref"]]]
+    rows = min((len(rec) // per) * per, len(rec))
+
+    def block_mean(x: np.ndarray) -> np.ndarray:
+        # the stick period's mean; the end is padded with the last row (the drone flies on: held sticks)
+        body = x[:rows]
+        if tail:
+            body = np.concatenate([body, np.repeat(body[-1:], tail)])
+        return body.reshape(-1, per).mean(axis=1)
+
+    rates = np.column_stack([block_mean(rec[k]) for k in ("p_ref", "q_ref", "r_ref")])
     tm = ThrottleMap(sim, profile)
-    thr = np.array([tm.throttle(c, v) for c, v in zip(blocks[:, T_COL["collective"]], blocks[:, T_COL["vbatt"]])])
+    thr = np.array([tm.throttle(c, v) for c, v in zip(block_mean(rec["collective"]), block_mean(rec["vbatt"]))])
     sticks = np.column_stack([thr, sticks_from_rates(rates, profile)])
     times = np.arange(len(sticks)) / rate_hz
     return times, sticks
