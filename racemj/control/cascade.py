@@ -33,6 +33,9 @@ from .pid import pid_step
 
 # command modes (racemj.sim.state.Mode; plain ints so numba folds them)
 MODE_THROTTLE, MODE_RATE, MODE_ATTITUDE, MODE_VELOCITY, MODE_POSITION, MODE_PILOT = range(6)
+PILOT_WAYPOINTS, PILOT_TRACKING = 0, 1
+"""``p.pilot_kind``: the waypoint pilot writes velocity/altitude references; the tracker writes ``s.acc_des`` and
+``s.rate_ff`` itself (:func:`racemj.guidance.tracking.track_reference`)."""
 
 EFFECTIVENESS_MIN = 0.2
 """Floor of the inflow effectiveness the inversion divides by (a windmilling rotor would divide by ~0)."""
@@ -111,9 +114,12 @@ def cascade_tick(k: int, p, s, cmd, mode: int, qpos, qvel, gains, pid, mixer) ->
             if mode == MODE_VELOCITY:
                 s.vel_cmd[0] = cmd[0]
                 s.vel_cmd[1] = cmd[1]
+        tracking = mode == MODE_PILOT and p.pilot_kind == PILOT_TRACKING
         if k % p.n_pos == 0:
             dt_pos = p.n_pos * dt
-            if mode == MODE_POSITION:
+            if tracking:
+                pass  # the tracker wrote s.acc_des (all three axes) at this tick
+            elif mode == MODE_POSITION:
                 # the x–y loops act on the centre of mass (the frame origin sits h ≈ 25 mm below it, and a
                 # tilt θ would move a measured origin back by h·θ: a right-half-plane zero at √(g/h)); the
                 # estimator's lever-arm compensation, as flight stacks do for an offset IMU
@@ -125,7 +131,7 @@ def cascade_tick(k: int, p, s, cmd, mode: int, qpos, qvel, gains, pid, mixer) ->
                 s.acc_des[0] = p.velocity_gain * (s.vel_cmd[0] - qvel[0])
                 s.acc_des[1] = p.velocity_gain * (s.vel_cmd[1] - qvel[1])
             s.att_ref[2] = s.yaw_ref
-        if k % p.n_alt == 0:
+        if k % p.n_alt == 0 and not tracking:
             s.acc_des[2] = pid_step(gains[ALT], pid[ALT], s.z_ref, qpos[2], p.n_alt * dt)
     if k % p.n_att == 0:
         if mode >= MODE_VELOCITY:
@@ -141,6 +147,9 @@ def cascade_tick(k: int, p, s, cmd, mode: int, qpos, qvel, gains, pid, mixer) ->
         if mode >= MODE_ATTITUDE:
             attitude_error_rates(qpos[3:7], s.att_ref[0], s.att_ref[1], s.att_ref[2],
                                  gains[ATT_ROLL:ATT_ROLL + 3], pid[ATT_ROLL:ATT_ROLL + 3], p.n_att * dt, s.rate_ref)
+            if mode == MODE_PILOT and p.pilot_kind == PILOT_TRACKING:  # the planned body rates, fed forward
+                for i in range(3):
+                    s.rate_ref[i] += s.rate_ff[i]
     if k % p.n_rate == 0:
         if mode == MODE_RATE:
             s.rate_ref[0] = cmd[0]

@@ -142,3 +142,38 @@ def crossed_gate(x0: float, y0: float, z0: float, x1: float, y1: float, z1: floa
     """True when the step ``p0 → p1`` passed through the gate's opening in the flight direction
     (see :func:`gate_crossing`)."""
     return gate_crossing(x0, y0, z0, x1, y1, z1, cx, cy, cz, yaw, width, height) == CROSS_OPENING
+
+
+@njit(cache=True)
+def reached_waypoint_3d(x: float, y: float, z: float, xt: float, yt: float, zt: float, radius: float) -> bool:
+    """Eq 8 in 3-D: the distance to the target ``|p_t − p|`` is below ``radius`` (m). Used where a waypoint has a
+    neighbour straight above or below it (Split-S's stacked gates), which the top-view distance cannot tell apart."""
+    dx = xt - x
+    dy = yt - y
+    dz = zt - z
+    return dx * dx + dy * dy + dz * dz < radius * radius
+
+
+BRAKE_EXPONENT_MAX = 50.0
+"""Cap on ``2 c d`` in :func:`speed_command_drag` (e⁵⁰: far beyond any top speed)."""
+
+
+@njit(cache=True)
+def speed_command_drag(dist_to_target: float, v_entry: float, top_speed: float, brake_decel: float,
+                       drag_per_mass: float) -> float:
+    """Braking profile with body drag helping: the fastest speed from which ``v_entry`` is reached at the target, m/s.
+
+    Braking at ``v̇ = −(a + c v²)`` (``a`` = ``brake_decel`` from the tilted thrust, ``c`` = ``ρ CdA/(2m)`` =
+    ``drag_per_mass`` in 1/m) covers ``d = ln((a + c v²)/(a + c v_e²)) / (2c)`` from ``v`` down to ``v_e``, so
+
+        v = √(((a + c v_e²) e^{2 c d} − a) / c),
+
+    clipped to ``top_speed``; as ``c → 0`` it tends to :func:`speed_command`'s ``√(v_e² + 2 a d)``.
+    """
+    d = max(dist_to_target, 0.0)
+    c = drag_per_mass
+    if c <= 0.0:
+        return speed_command(d, v_entry, top_speed, brake_decel)
+    a = brake_decel
+    v2 = ((a + c * v_entry * v_entry) * math.exp(min(2.0 * c * d, BRAKE_EXPONENT_MAX)) - a) / c
+    return min(top_speed, math.sqrt(max(v2, 0.0)))

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass, fields
+from dataclasses import MISSING, dataclass, fields
 from pathlib import Path
 from typing import Any
 
@@ -23,8 +23,8 @@ DEFAULT_PILOT_FILE = Path(__file__).resolve().parent / "default_pilot.yaml"
 
 # Slots of PilotParams.as_array(), in field order.
 (P_SWITCH_RADIUS, P_TOP_SPEED, P_ACCEL, P_BRAKE_DECEL, P_LATERAL_ACCEL_LIMIT, P_TURN_EXCURSION,
- P_MIN_TURN_SPEED, P_YAW_RATE_LIMIT, P_VELOCITY_GAIN) = range(9)
-P_SIZE = 9
+ P_MIN_TURN_SPEED, P_YAW_RATE_LIMIT, P_VELOCITY_GAIN, P_BRAKE_DRAG, P_RACING_LINE, P_GATE_CLEARANCE) = range(12)
+P_SIZE = 12
 
 
 @dataclass(frozen=True)
@@ -44,6 +44,14 @@ class PilotParams:
         yaw_rate_limit: slew limit of the yaw (nose) reference, rad/s.
         velocity_gain: how hard the pilot corrects a velocity error, 1/s: the commanded
             acceleration is ``velocity_gain · (v_cmd − v)`` (before the tilt limit).
+        brake_drag: the body drag the pilot counts on when braking, ``ρ·CdA/(2m)``, 1/m: the braking
+            profile plans a deceleration ``brake_decel + brake_drag · v²`` (0: the paper's constant
+            deceleration).
+        racing_line: 1: fly a racing line (aim inside each gate opening towards the inside of the turn
+            after it, turn-entry speeds from the room the openings give, :mod:`racemj.guidance.limit`);
+            0: straight at the gate centres (the paper).
+        gate_clearance: with ``racing_line``, the clearance kept between the drone's edge and a pole
+            (or bar) when aiming inside an opening, m.
     """
 
     switch_radius: float
@@ -55,6 +63,9 @@ class PilotParams:
     min_turn_speed: float
     yaw_rate_limit: float
     velocity_gain: float
+    brake_drag: float = 0.0
+    racing_line: float = 0.0
+    gate_clearance: float = 0.25
 
     def __post_init__(self) -> None:
         validate_pilot({f.name: getattr(self, f.name) for f in fields(self)}, None)
@@ -75,7 +86,14 @@ _YAML_KEYS = {
     "min_turn_speed_m_s": ("min_turn_speed", 1.0),
     "yaw_rate_limit_deg_s": ("yaw_rate_limit", DEG),
     "velocity_gain_per_s": ("velocity_gain", 1.0),
+    "brake_drag_per_m": ("brake_drag", 1.0),
+    "racing_line": ("racing_line", 1.0),
+    "gate_clearance_m": ("gate_clearance", 1.0),
 }
+_NONNEG_FIELDS = ("brake_drag", "racing_line", "gate_clearance")
+"""Fields that may be 0 (every other one must be > 0)."""
+_OPTIONAL_KEYS = ("brake_drag_per_m", "racing_line", "gate_clearance_m")
+"""Keys a pilot file may leave out even in the shipped default file (their dataclass defaults: the paper's pilot)."""
 _KEY_OF_FIELD = {f: k for k, (f, _) in _YAML_KEYS.items()}
 
 
@@ -88,8 +106,15 @@ def validate_pilot(values: dict[str, float], source: Any) -> None:
         return config_error(source, key, values[field] / _YAML_KEYS[key][1], allowed)
 
     for field, v in values.items():
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise err(field, "a finite number")
+        if field in _NONNEG_FIELDS:
+            if v < 0:
+                raise err(field, "a finite number >= 0")
+        elif v <= 0:
             raise err(field, "a finite number > 0")
+    if values.get("racing_line", 0.0) not in (0.0, 1.0):
+        raise err("racing_line", "0 (straight at the gate centres) or 1 (racing line)")
     if values["min_turn_speed"] > values["top_speed"]:
         raise err("min_turn_speed", f"at most top_speed_m_s = {values['top_speed']}")
 
@@ -118,8 +143,12 @@ def pilot_from_dict(data: dict, source: str | Path | None = None,
     values: dict[str, float] = {}
     for key, (field, factor) in _YAML_KEYS.items():
         if key in data:
-            values[field] = number(data[key], source, key, positive=True) * factor
-    if len(values) < len(_YAML_KEYS):
+            values[field] = number(data[key], source, key, positive=field not in _NONNEG_FIELDS,
+                                   nonneg=field in _NONNEG_FIELDS) * factor
+    missing = [f for f in fields(PilotParams) if f.name not in values]
+    if missing and base is None and all(f.default is not MISSING for f in missing):
+        values.update({f.name: f.default for f in missing})  # only optional keys left out: the paper's values
+    elif missing:
         base = base if base is not None else default_pilot()
         values = {f.name: values.get(f.name, getattr(base, f.name)) for f in fields(PilotParams)}
     validate_pilot(values, source)
@@ -138,7 +167,7 @@ def load_pilot(path: str | Path | None = None) -> PilotParams:
 def default_pilot() -> PilotParams:
     """The shipped defaults (``default_pilot.yaml``, which must set every key)."""
     data = load_yaml(DEFAULT_PILOT_FILE)
-    missing = [k for k in _YAML_KEYS if k not in data]
+    missing = [k for k in _YAML_KEYS if k not in data and k not in _OPTIONAL_KEYS]
     if missing:
         raise config_error(DEFAULT_PILOT_FILE, missing[0], None, "required in the default pilot file")
     return pilot_from_dict(data, DEFAULT_PILOT_FILE)

@@ -34,13 +34,16 @@ from .laws import (
     gate_crossing,
     heading_to,
     reached_waypoint,
+    reached_waypoint_3d,
     slew_angle,
     speed_command,
+    speed_command_drag,
     turn_entry_speed,
 )
 from .params import (
     P_ACCEL,
     P_BRAKE_DECEL,
+    P_BRAKE_DRAG,
     P_SWITCH_RADIUS,
     P_TOP_SPEED,
     P_YAW_RATE_LIMIT,
@@ -86,6 +89,30 @@ def pilot_reset(out: np.ndarray, psi0: float, speed0: float, z0: float) -> None:
 def pilot_update(px: float, py: float, pz: float, prev_px: float, prev_py: float, prev_pz: float,
                  target: int, waypoints: np.ndarray, gates: np.ndarray, v_turn: np.ndarray,
                  params: np.ndarray, dt: float, out: np.ndarray) -> int:
+    """:func:`pilot_step` with every waypoint switched by the top-view distance (eq 8 as the paper has it)."""
+    return pilot_step(px, py, pz, prev_px, prev_py, prev_pz, target, waypoints, gates, v_turn,
+                      np.zeros(waypoints.shape[0]), params, dt, out)
+
+
+def stacked_waypoints(track: Track) -> np.ndarray:
+    """1.0 at each waypoint whose neighbour (before or after) stands over or under it (top-view distance below
+    :data:`racemj.tracks.track.MIN_SEGMENT_M`), else 0.0, shape (N,): there eq 8 measures the 3-D distance."""
+    from ..tracks.track import MIN_SEGMENT_M
+
+    wps = track.waypoints_W
+    n = len(wps)
+    out = np.zeros(n)
+    for i in range(n):
+        for j in ((i - 1) % n, (i + 1) % n):
+            if np.linalg.norm(wps[j, :2] - wps[i, :2]) < MIN_SEGMENT_M:
+                out[i] = 1.0
+    return out
+
+
+@njit(cache=True)
+def pilot_step(px: float, py: float, pz: float, prev_px: float, prev_py: float, prev_pz: float,
+               target: int, waypoints: np.ndarray, gates: np.ndarray, v_turn: np.ndarray, stacked: np.ndarray,
+               params: np.ndarray, dt: float, out: np.ndarray) -> int:
     """One pilot tick; returns the (possibly advanced) target index and fills ``out``.
 
     Args:
@@ -95,6 +122,7 @@ def pilot_update(px: float, py: float, pz: float, prev_px: float, prev_py: float
         waypoints: ``Track.waypoints_W``, m, shape (N, 3).
         gates: ``Track.gate_array()``, shape (N, GATE_COLS).
         v_turn: :func:`turn_speeds`, m/s, shape (N,).
+        stacked: :func:`stacked_waypoints`, shape (N,): 1.0 where eq 8 uses the 3-D distance.
         params: ``PilotParams.as_array()``.
         dt: time since the previous tick, s.
         out: output and memory, shape (OUT_SIZE,), set up by :func:`pilot_reset`.
@@ -103,7 +131,11 @@ def pilot_update(px: float, py: float, pz: float, prev_px: float, prev_py: float
     event = EVENT_NONE
     tx = waypoints[target, 0]
     ty = waypoints[target, 1]
-    if reached_waypoint(px, py, tx, ty, params[P_SWITCH_RADIUS]):
+    if stacked[target] > 0.5:
+        reached = reached_waypoint_3d(px, py, pz, tx, ty, waypoints[target, 2], params[P_SWITCH_RADIUS])
+    else:
+        reached = reached_waypoint(px, py, tx, ty, params[P_SWITCH_RADIUS])
+    if reached:
         event = EVENT_REACHED
     elif gates[target, GATE_HAS] > 0.5:
         crossing = gate_crossing(prev_px, prev_py, prev_pz, px, py, pz,
@@ -126,8 +158,12 @@ def pilot_update(px: float, py: float, pz: float, prev_px: float, prev_py: float
                                       params[P_YAW_RATE_LIMIT], dt)
 
     # the turn starts where eq 8 switches, switch_radius before the waypoint: brake for that point
-    v_profile = speed_command(dist - params[P_SWITCH_RADIUS], v_turn[target], params[P_TOP_SPEED],
-                              params[P_BRAKE_DECEL])
+    if params[P_BRAKE_DRAG] > 0.0:
+        v_profile = speed_command_drag(dist - params[P_SWITCH_RADIUS], v_turn[target], params[P_TOP_SPEED],
+                                       params[P_BRAKE_DECEL], params[P_BRAKE_DRAG])
+    else:
+        v_profile = speed_command(dist - params[P_SWITCH_RADIUS], v_turn[target], params[P_TOP_SPEED],
+                                  params[P_BRAKE_DECEL])
     speed = min(v_profile, out[OUT_SPEED] + params[P_ACCEL] * dt)
     out[OUT_SPEED] = speed
     if dist > 0.0:
@@ -141,7 +177,7 @@ def pilot_update(px: float, py: float, pz: float, prev_px: float, prev_py: float
     lx = tx - waypoints[prev, 0]
     ly = ty - waypoints[prev, 1]
     leg = math.sqrt(lx * lx + ly * ly)
-    frac = min(1.0, max(0.0, 1.0 - dist / leg))
+    frac = min(1.0, max(0.0, 1.0 - dist / leg)) if leg > 1e-9 else 1.0  # a stacked leg: straight to its altitude
     out[OUT_Z_REF] = waypoints[prev, 2] + frac * (waypoints[target, 2] - waypoints[prev, 2])
     out[OUT_DIST] = dist
     out[OUT_EVENT] = event

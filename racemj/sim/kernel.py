@@ -20,7 +20,11 @@ Argument groups of :func:`run_steps` (tuples, so the compiled signature stays sh
 * ``P``, ``S``, ``M`` — one-element arrays of :data:`~racemj.sim.state.PARAMS`, :data:`~racemj.sim.state.STATE`,
   :data:`~racemj.sim.state.METRICS`.
 * ``controller`` = ``(cmd, gains, pid, mixer)``; ``battery`` = ``(soc_table, cell_voltage_table)``.
-* ``pilot`` = ``(pilot_params, pilot_out)``; ``track`` = ``(waypoints, gates, v_turn, poles, pass_times)``.
+* ``pilot`` = ``(pilot_params, pilot_out, reference)`` (``reference``: the optimal pilot's dense trajectory,
+  columns :data:`racemj.guidance.tracking.REF_COLS`; one unused row otherwise);
+  ``track`` = ``(targets, gates, v_turn, poles, pass_times, bars, stacked)``: the pilot's targets (the waypoints,
+  or a racing line's aim points), gate rows, turn-entry speeds, poles ``[x, y, r, h]``, pass times,
+  gate bars ``[a (3), b (3), r]`` (:meth:`racemj.tracks.Track.bars_W`) and stacked-waypoint flags.
 * ``legs`` = ``(segments, hover_voltage, hover_thrust)``; ``trace`` — a buffer of :data:`~racemj.sim.state.TRACE` rows.
 """
 
@@ -31,10 +35,11 @@ import math
 from numba import njit
 
 from ..control.attitude import quat_to_rpy
-from ..control.cascade import MODE_PILOT, cascade_tick
+from ..control.cascade import MODE_PILOT, PILOT_TRACKING, cascade_tick, com_xy
 from ..control.pid import pid_reset
 from ..guidance.pilot import EVENT_GATE, EVENT_MISS, EVENT_REACHED, OUT_EVENT, OUT_PSI_REF, OUT_SPEED, OUT_VX, \
-    OUT_VY, OUT_Z_REF, pilot_update
+    OUT_VY, OUT_Z_REF, pilot_step
+from ..guidance.tracking import track_reference
 from ..physics.battery import soc_after
 from ..physics.drag import body_drag_B
 from ..physics.motor import motor_torque
@@ -52,6 +57,7 @@ _CRASH_TILT = int(ExitStatus.CRASH_TILT)
 _CRASH_RATE = int(ExitStatus.CRASH_RATE)
 _NUMERICAL = int(ExitStatus.NUMERICAL)
 _BATTERY_DEPLETED = int(ExitStatus.BATTERY_DEPLETED)
+_CRASH_GATE = int(ExitStatus.CRASH_GATE)
 
 
 @njit(cache=True)
@@ -136,18 +142,18 @@ def aero_forces(p, s, qpos, qvel, xfrc) -> None:
 
 
 @njit(cache=True)
-def pilot_tick(k, p, s, m, qpos, pilot, track) -> None:
+def pilot_tick(k, p, s, m, qpos, qvel, pilot, track) -> None:
     """The FPV pilot at its rate: target sequencing, splits, and the outer references ``s.vel_cmd``,
     ``s.z_ref``, ``s.yaw_ref`` for the cascade."""
     if k % p.n_pos != 0:
         return
-    pilot_p, out = pilot
-    waypoints, gates, v_turn, _, passes = track
+    pilot_p, out, ref = pilot
+    waypoints, gates, v_turn, _, passes, _, stacked = track
     x = qpos[0]
     y = qpos[1]
     z = qpos[2]
-    target = pilot_update(x, y, z, s.prev_pos[0], s.prev_pos[1], s.prev_pos[2], s.target, waypoints, gates,
-                          v_turn, pilot_p, p.n_pos * p.dt, out)
+    target = pilot_step(x, y, z, s.prev_pos[0], s.prev_pos[1], s.prev_pos[2], s.target, waypoints, gates,
+                        v_turn, stacked, pilot_p, p.n_pos * p.dt, out)
     event = int(out[OUT_EVENT])
     if event == EVENT_MISS:
         m.misses += 1.0
@@ -159,6 +165,11 @@ def pilot_tick(k, p, s, m, qpos, pilot, track) -> None:
     s.prev_pos[0] = x
     s.prev_pos[1] = y
     s.prev_pos[2] = z
+    if p.pilot_kind == PILOT_TRACKING:  # the waypoint logic above only counts passes; the reference flies
+        x_com, y_com = com_xy(p, qpos)
+        out[OUT_SPEED] = track_reference(p, s, m, qpos, qvel, ref, p.n_pos * p.dt, x_com, y_com)
+        s.z_ref = z
+        return
     s.vel_cmd[0] = out[OUT_VX]
     s.vel_cmd[1] = out[OUT_VY]
     s.z_ref = out[OUT_Z_REF]
@@ -284,7 +295,24 @@ def _write_trace(k, p, s, qpos, qvel, trace, pilot_out) -> None:
 
 
 @njit(cache=True)
-def _check_exit(p, s, qpos, qvel, poles, mode) -> int:
+def segment_distance(px: float, py: float, pz: float, ax: float, ay: float, az: float,
+                     bx: float, by: float, bz: float) -> float:
+    """Distance from the point ``p`` to the segment ``a``–``b`` in 3-D, m."""
+    ux = bx - ax
+    uy = by - ay
+    uz = bz - az
+    L2 = ux * ux + uy * uy + uz * uz
+    t = 0.0
+    if L2 > 0.0:
+        t = min(1.0, max(0.0, ((px - ax) * ux + (py - ay) * uy + (pz - az) * uz) / L2))
+    dx = px - (ax + t * ux)
+    dy = py - (ay + t * uy)
+    dz = pz - (az + t * uz)
+    return math.sqrt(dx * dx + dy * dy + dz * dz)
+
+
+@njit(cache=True)
+def _check_exit(p, s, qpos, qvel, poles, mode, bars) -> int:
     for i in range(qpos.shape[0]):
         if not math.isfinite(qpos[i]):
             return _NUMERICAL
@@ -300,6 +328,10 @@ def _check_exit(p, s, qpos, qvel, poles, mode) -> int:
         dy = qpos[1] - poles[i, 1]
         if qpos[2] < poles[i, 3] and dx * dx + dy * dy < (poles[i, 2] + p.drone_radius) ** 2:
             return _CRASH_POLE
+    for i in range(bars.shape[0]):
+        if segment_distance(qpos[0], qpos[1], qpos[2], bars[i, 0], bars[i, 1], bars[i, 2], bars[i, 3], bars[i, 4],
+                            bars[i, 5]) < bars[i, 6] + p.drone_radius:
+            return _CRASH_GATE
     if _tilt_cos(qpos) < math.cos(p.tilt_crash):
         return _CRASH_TILT
     if qvel[3] ** 2 + qvel[4] ** 2 + qvel[5] ** 2 > p.rate_crash ** 2:
@@ -327,10 +359,11 @@ def run_steps(n_steps, mj, P, S, M, controller, battery, pilot, track, legs, tra
     m = M[0]
     mode = s.mode
     poles = track[3]
+    bars = track[5]
     for _ in range(n_steps):
         k = s.step
         if mode == MODE_PILOT:
-            pilot_tick(k, p, s, m, qpos, pilot, track)
+            pilot_tick(k, p, s, m, qpos, qvel, pilot, track)
         cascade_tick(k, p, s, cmd, mode, qpos, qvel, gains, pid, mixer)
         propulsion_step(p, s, qpos, qvel, xfrc, ctrl, soc_table, volt_table)
         mj_step_c(m_ptr, d_ptr)
@@ -341,7 +374,7 @@ def run_steps(n_steps, mj, P, S, M, controller, battery, pilot, track, legs, tra
             if s.step % p.trace_every == 0:
                 _write_trace(s.step, p, s, qpos, qvel, trace, pilot[1])
         if p.check_exit:
-            status = _check_exit(p, s, qpos, qvel, poles, mode)
+            status = _check_exit(p, s, qpos, qvel, poles, mode, bars)
             if status != _RUNNING:
                 s.status = status
                 return status

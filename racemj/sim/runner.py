@@ -217,6 +217,15 @@ def summarize(sim: Simulator, track: Track, status: ExitStatus) -> EpisodeResult
     if sim_time > 0 and sat_time > SATURATION_WARNING * sim_time:
         warnings.append(f"the mixer saturated {100 * sat_time / sim_time:.0f} % of the run "
                         f"(> {100 * SATURATION_WARNING:.0f} %): the gains or the pilot ask more than this airframe gives")
+    extra = {}
+    if sim.tracker is not None:
+        ticks = float(m["track_ticks"])
+        extra = {"pilot": sim.tracker.name, **sim.tracker.info,
+                 "tracking_rms_m": math.sqrt(float(m["track_err_sq"]) / ticks) if ticks > 0 else math.nan,
+                 "tracking_max_m": float(m["track_err_max"]) if ticks > 0 else math.nan,
+                 "reference_rate_min": float(m["ref_rate_min"])}
+        if status == ExitStatus.COMPLETED and lap_times:
+            extra["lap_over_optimal"] = float(sum(lap_times) / len(lap_times)) / sim.tracker.info["optimal_lap_s"]
     return EpisodeResult(
         airframe=sim.vehicle.name, track=track.name, laps=track.laps, status=status, sim_time_s=float(sim_time),
         lap_time_s=float(sum(lap_times)) / max(len(lap_times), 1) if status == ExitStatus.COMPLETED else math.nan,
@@ -229,5 +238,5 @@ def summarize(sim: Simulator, track: Track, status: ExitStatus) -> EpisodeResult
         esc_limit_time_s=tuple(float(x) * sim.dt for x in m["limit_steps"]), saturation_time_s=sat_time,
         vortex_ring_time_s=float(m["vrs_steps"] * sim.dt / 4.0), gate_misses=int(m["misses"]),
         hover_thrust_n=tuple(float(x) for x in sim.hover_thrust), hover_voltage_v=tuple(float(x) for x in sim.hover_voltage),
-        warnings=tuple(warnings),
+        warnings=tuple(warnings), extra=extra,
     )

@@ -20,7 +20,9 @@ from ..control.pid import OUT_MAX, OUT_MIN, PID_STATE_SIZE
 from ..conventions import AIR_DENSITY, GRAVITY
 from ..errors import RacemjError
 from ..guidance.params import PilotParams, check_pilot_against_tilt, default_pilot
-from ..guidance.pilot import OUT_SIZE, pilot_reset, turn_speeds
+from ..guidance.limit import pilot_targets
+from ..guidance.pilot import OUT_SIZE, pilot_reset, stacked_waypoints
+from ..guidance.tracking import REF_COLS, TrackingPilot
 from ..physics.propeller import hover_induced_velocity
 from ..tracks.track import GATE_COLS, Track
 from ..vehicle import Vehicle
@@ -108,6 +110,11 @@ class Simulator:
             raise RacemjError(f"model: timestep = {self.dt}: must be > 0 s")
         self.geometry = read_geometry(self.model)
         self.gains = gains if gains is not None else gains_for(vehicle)
+        self.tracker: TrackingPilot | None = None
+        if isinstance(pilot, TrackingPilot):  # the optimal pilot: its reference, and its run's gains
+            self.tracker = pilot
+            self.gains = pilot.gains
+            pilot = pilot.params
         self.pilot = pilot if pilot is not None else default_pilot()
         check_pilot_against_tilt(self.pilot, self.gains.max_tilt)
         self.track = track
@@ -130,6 +137,8 @@ class Simulator:
             self.gain_rows[row, OUT_MAX] = min(self.gain_rows[row, OUT_MAX], a_tilt)
         self.pilot_p = self.pilot.as_array()
         self.pilot_out = np.zeros(OUT_SIZE)
+        self.reference = (np.ascontiguousarray(self.tracker.reference, dtype=np.float64) if self.tracker is not None
+                          else np.zeros((1, REF_COLS)))
         self._set_track(track)
         self._trace_rows = TRACE.zeros(0)
         self.soc_tab = prop.battery.soc_table
@@ -181,6 +190,11 @@ class Simulator:
         p["speed_limit"] = lim.speed
         p["drone_radius"] = float(np.max(np.linalg.norm(self.geometry.rotor_B[:, :2], axis=1))
                                   + 0.5 * self.vehicle.airframe.prop.diameter)
+        t = self.tracker
+        if t is not None:
+            p["pilot_kind"] = 1
+            p["track_kp"], p["track_kv"], p["track_kp_z"], p["track_kv_z"] = t.kp, t.kv, t.kp_z, t.kv_z
+            p["ref_slow_err"], p["ref_slow_span"], p["ref_min_rate"] = t.slow_err, t.slow_span, t.min_rate
         return P
 
     def _set_track(self, track: Track | None) -> None:
@@ -189,12 +203,19 @@ class Simulator:
             self.gates = np.zeros((1, GATE_COLS))
             self.v_turn = np.zeros(1)
             self.poles = np.zeros((0, 4))
+            self.bars = np.zeros((0, 7))
+            self.targets = self.waypoints
+            self.stacked = np.zeros(1)
             self.seg = SEGMENT.zeros(1)
             self.splits = np.zeros(0)
             return
         self.waypoints = np.ascontiguousarray(track.waypoints_W, dtype=np.float64)
         self.gates = np.ascontiguousarray(track.gate_array(), dtype=np.float64)
-        self.v_turn = np.ascontiguousarray(turn_speeds(track, self.pilot), dtype=np.float64)
+        targets, v_turn = pilot_targets(track, self.pilot, float(self.P[0]["drone_radius"]))
+        self.targets = np.ascontiguousarray(targets, dtype=np.float64)
+        self.v_turn = np.ascontiguousarray(v_turn, dtype=np.float64)
+        self.bars = np.ascontiguousarray(track.bars_W(), dtype=np.float64).reshape(-1, 7)
+        self.stacked = np.ascontiguousarray(stacked_waypoints(track), dtype=np.float64)
         poles = [[p[0], p[1], gate.pole_radius, gate.pole_height] for gate in track.gates for p in gate.poles_W()]
         self.poles = np.array(poles, dtype=np.float64).reshape(-1, 4)
         self.seg = SEGMENT.zeros(len(self.waypoints))
@@ -254,6 +275,7 @@ class Simulator:
         s["z_ref"] = float(position_W[2])
         s["prev_pos"] = position_W
         self.M[0]["min_vbatt"] = s["vbatt"]
+        self.M[0]["ref_rate_min"] = 1.0
         seg = self.seg
         seg["effort_min"] = np.inf
         seg["effort_max"] = -np.inf
@@ -284,13 +306,18 @@ class Simulator:
         if self._trace_rows.shape[0] != rows:
             self._trace_rows = TRACE.zeros(rows)
         self.S[0]["trace_rows"] = 0
-        d = self.data
-        status = kernel.run_steps(
-            int(n), (self.model._address, d._address, d.qpos, d.qvel, d.ctrl, d.xfrc_applied), self.P, self.S,
-            self.M, (self.cmd, self.gain_rows, self.pid, self.mixer), (self.soc_tab, self.volt_tab),
-            (self.pilot_p, self.pilot_out), (self.waypoints, self.gates, self.v_turn, self.poles, self.splits),
-            (self.seg, self.hover_voltage, self.hover_thrust), self._trace_rows)
+        status = kernel.run_steps(int(n), *self.kernel_args())
         return int(status)
+
+    def kernel_args(self) -> tuple:
+        """The arguments of :func:`racemj.sim.kernel.run_steps` after ``n_steps``, in its order (for callers that
+        drive the compiled step themselves)."""
+        d = self.data
+        return ((self.model._address, d._address, d.qpos, d.qvel, d.ctrl, d.xfrc_applied), self.P, self.S,
+                self.M, (self.cmd, self.gain_rows, self.pid, self.mixer), (self.soc_tab, self.volt_tab),
+                (self.pilot_p, self.pilot_out, self.reference),
+                (self.targets, self.gates, self.v_turn, self.poles, self.splits, self.bars, self.stacked),
+                (self.seg, self.hover_voltage, self.hover_thrust), self._trace_rows)
 
     @property
     def trace_records(self) -> np.ndarray:

@@ -35,6 +35,7 @@ class ExitStatus(enum.IntEnum):
     CRASH_RATE = 6
     NUMERICAL = 7
     BATTERY_DEPLETED = 8
+    CRASH_GATE = 9
 
 
 class Mode(enum.IntEnum):
@@ -141,7 +142,16 @@ PARAMS = _r(
     ("rate_crash", (), "rad/s", "body-rate norm beyond which the run ends with CRASH_RATE"),
     ("ground_z", (), "m", "frame-origin height below which the run ends with CRASH_GROUND"),
     ("speed_limit", (), "m/s", "speed beyond which the run ends with NUMERICAL (blow-up)"),
-    ("drone_radius", (), "m", "horizontal radius of the drone for pole strikes"),
+    ("drone_radius", (), "m", "radius of the drone for pole and gate-bar strikes"),
+    # trajectory-tracking pilot (the optimal pilot; pilot_kind 1)
+    ("pilot_kind", (), "–", "0: the waypoint pilot (paper, limit); 1: track the reference trajectory", "i8"),
+    ("track_kp", (), "1/s²", "x–y position-error gain of the trajectory tracker"),
+    ("track_kv", (), "1/s", "x–y velocity-error gain of the trajectory tracker"),
+    ("track_kp_z", (), "1/s²", "altitude-error gain of the trajectory tracker"),
+    ("track_kv_z", (), "1/s", "vertical-velocity-error gain of the trajectory tracker"),
+    ("ref_slow_err", (), "m", "tracking error above which the reference clock slows down"),
+    ("ref_slow_span", (), "m", "error beyond ref_slow_err at which the clock runs at ref_min_rate"),
+    ("ref_min_rate", (), "–", "slowest reference clock rate (of real time)"),
 )
 
 STATE = _r(
@@ -176,6 +186,11 @@ STATE = _r(
     ("target", (), "–", "pilot's target waypoint index", "i8"),
     ("passed", (), "–", "waypoint passes so far", "i8"),
     ("prev_pos", V3, "m", "position at the previous pilot tick"),
+    ("ref_time", (), "s", "trajectory tracker: reference clock (time along the planned run)"),
+    ("ref_rate", (), "–", "trajectory tracker: reference clock rate of the last tick"),
+    ("ref_row", (), "–", "trajectory tracker: reference row at or before ref_time", "i8"),
+    ("rate_ff", V3, "rad/s", "trajectory tracker: feed-forward body rates added to the attitude loop's output"),
+    ("track_err", (), "m", "trajectory tracker: position error |p_ref − p| at the last tick"),
     # trace interval accumulators (emptied at each trace row)
     ("acc_n", (), "steps", "steps accumulated since the last trace row"),
     ("acc_current", M4, "A·step", "Σ step-mean motor currents"),
@@ -204,6 +219,10 @@ METRICS = _r(
     ("limit_steps", M4, "steps", "steps with the ESC current limit active, per motor"),
     ("vrs_steps", (), "rotor-steps", "rotor-steps in the vortex-ring region"),
     ("misses", (), "–", "gate planes crossed outside the opening"),
+    ("track_err_sq", (), "m²·tick", "Σ squared tracking error over tracker ticks (from the start gate on)"),
+    ("track_err_max", (), "m", "largest tracking error (from the start gate on)"),
+    ("track_ticks", (), "ticks", "tracker ticks summed in track_err_sq"),
+    ("ref_rate_min", (), "–", "slowest reference clock rate reached"),
 )
 
 TRACE = _r(

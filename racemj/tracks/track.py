@@ -94,6 +94,24 @@ class Gate:
         base = np.array([self.center_W[0], self.center_W[1], 0.0])
         return np.stack([base + offset * self.left_W, base - offset * self.left_W])
 
+    def bars_W(self) -> np.ndarray:
+        """The horizontal bars of the gate as solid segments, shape (k, 7): ``[a (3), b (3), radius]``, m.
+
+        The top bar runs between the two pole axes just above the opening (axis ``pole_radius`` over its
+        upper edge); a bottom bar runs just below the lower edge when that edge stands higher than the
+        bar's diameter above the ground. Bars are as thick as the poles. The one declaration of gate bars
+        (the simulator's CRASH_GATE check reads it).
+        """
+        r = self.pole_radius
+        poles = self.poles_W()
+        rows = []
+        z_top = self.center_W[2] + 0.5 * self.height + r
+        z_bot = self.center_W[2] - 0.5 * self.height - r
+        levels = [z_top] + ([z_bot] if z_bot - r >= 0.0 else [])  # a bottom bar only where it fits above ground
+        for z in levels:
+            rows.append([poles[0, 0], poles[0, 1], z, poles[1, 0], poles[1, 1], z, r])
+        return np.array(rows, dtype=float).reshape(-1, 7)
+
 
 @dataclass(frozen=True, eq=False)
 class Track:
@@ -158,6 +176,12 @@ class Track:
         if not self.gates:
             return np.zeros((0, 3))
         return np.concatenate([g.poles_W() for g in self.gates])
+
+    def bars_W(self) -> np.ndarray:
+        """Every gate bar, shape (n, 7) (:meth:`Gate.bars_W`), gate after gate."""
+        if not self.gates:
+            return np.zeros((0, 7))
+        return np.concatenate([g.bars_W() for g in self.gates])
 
     def gate_array(self) -> np.ndarray:
         """Gates packed for compiled code, one row per waypoint, shape (N, GATE_COLS).

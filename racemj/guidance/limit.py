@@ -1,0 +1,213 @@
+"""The limit pilot: the paper's nose-at-target pilot with every limit derived from the airframe, and a racing line.
+
+:func:`limit_pilot` turns an airframe and its gains into :class:`~racemj.guidance.params.PilotParams`:
+
+* **thrust**: the per-rotor full-throttle thrust ``T`` of the one steady motor model
+  (:func:`racemj.physics.steady.steady_rotor`) at the pack voltage sagged under full throttle on all four
+  motors at :data:`LIMIT_SOC` (:func:`racemj.planning.model.sagged_full_throttle_voltage`, which solves
+  :func:`racemj.physics.steady.full_throttle`); the horizontal acceleration it leaves in level flight is
+  ``a_h = √((4T/m)² − g²)``.
+* **tilt**: the tilt at which :data:`LIMIT_MARGIN` of the thrust still holds the weight,
+  ``θ = acos(g / (margin · 4T/m))`` (at most :data:`LIMIT_TILT_CAP`): the limit pilot's run gets its gains with
+  this as the one tilt limit ``max_tilt`` (:func:`limit_gains`; the shipped gains' 60° is a paper-pilot
+  setting that caps level acceleration at ``g·tan 60° = 17 m/s²``, far below what a T/W-6 frame gives; with
+  it SY250's mean current on ``square`` stays under 20 A).
+* **acceleration, lateral limit** = ``min(margin · a_h, g·tan θ)``; **braking** one more
+  :data:`LIMIT_MARGIN` below that, and no help from drag: pitched back at speed the body's drag lifts the
+  drone and the rotors windmill (their thrust cannot be cut below what inflow gives them), so the altitude
+  hold takes thrust away and the measured deceleration at the tilt limit stays near ``g·tan(max_tilt)·0.85``
+  even at 20–27 m/s (SY250 on ``square``), not the ``+ ρ CdA v²/2m`` drag alone would add.
+  (``brake_drag`` stays 0; :func:`racemj.guidance.laws.speed_command_drag` is there for pilots that want it.)
+* **top speed**: the drag balance at the tilt limit, ``m g tanθ = ½ ρ CdA(θ) v²``, or less where the rotors,
+  losing thrust to the axial inflow ``v sinθ`` (:func:`racemj.planning.model.fit_thrust_inflow`), can no longer
+  hold ``m g / (4 cosθ)`` each.
+* **velocity gain**: the attitude loop's bandwidth (its P gain, rad/s per rad, with a rate loop much faster)
+  over :data:`VELOCITY_BANDWIDTH_RATIO`, so the velocity loop stays well inside the attitude loop.
+* **yaw rate**: Betaflight's default full-stick rate (670 °/s, :data:`racemj.planning.model.BETAFLIGHT_MAX_RATE`).
+
+The racing line (:func:`racing_targets`): the pilot aims not at a gate's centre but inside its opening,
+towards the inside of the turn that follows (as far as the opening allows with the drone's radius and
+``gate_clearance`` to the poles), switches at the gate-plane crossing, and enters each turn at the speed
+whose swing-wide ``R (1 − cos Δψ)``, ``R = v²/a_lat``, stays within ``turn_excursion`` plus the aim offset.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..conventions import AIR_DENSITY, GRAVITY
+from .laws import turn_entry_speed, wrap_angle
+from .params import PilotParams
+
+LIMIT_SOC = 0.5
+"""State of charge at which the limit pilot's thrust is computed (mid-race, as the planner's), –."""
+LIMIT_MARGIN = 0.85
+"""Share of the available horizontal acceleration the limit pilot plans with, –."""
+VELOCITY_BANDWIDTH_RATIO = 2.0
+"""Attitude-loop bandwidth over the limit pilot's velocity gain, –."""
+MIN_TURN_SPEED = 2.0
+"""Slowest turn-entry speed of the limit pilot, m/s (the paper pilot's)."""
+TURN_EXCURSION = 1.0
+"""Swing-wide past the next leg the limit pilot accepts beyond its aim offset, m (the paper pilot's)."""
+GATE_CLEARANCE = 0.9
+"""Clearance between the drone's edge and a pole when the limit pilot aims inside an opening, m."""
+LIMIT_TILT_CAP = math.radians(70.0)
+"""Largest tilt limit the limit pilot's run is given, rad (the ZYX attitude map degrades towards 90°)."""
+FULL_OFFSET_TURN = math.radians(45.0)
+"""Turn at a gate from which the aim point sits at the full offset inside the opening (less: proportionally), rad."""
+
+
+@dataclass(frozen=True)
+class LimitDerivation:
+    """The numbers :func:`limit_pilot` derived (SI), for the summary and the tests."""
+
+    soc: float
+    v_sag: float
+    thrust_max: float
+    mass: float
+    thrust_to_weight: float
+    a_horizontal: float
+    a_tilt: float
+    accel: float
+    brake_drag: float
+    top_speed_drag: float
+    top_speed_thrust: float
+    attitude_bandwidth: float
+    tilt_limit: float
+
+    def as_dict(self) -> dict:
+        return {k: float(v) for k, v in self.__dict__.items()}
+
+
+def drag_area_at_tilt(cda_B, tilt: float) -> float:
+    """``CdA`` a horizontal velocity sees with the body tilted by ``tilt`` about its y axis, m²:
+    ``cda_x cos²θ + cda_z sin²θ`` (the force along the velocity of :func:`racemj.physics.drag.body_drag_B`)."""
+    return float(cda_B[0] * math.cos(tilt) ** 2 + cda_B[2] * math.sin(tilt) ** 2)
+
+
+def derive_limits(vehicle, gains, *, soc: float = LIMIT_SOC, margin: float = LIMIT_MARGIN) -> LimitDerivation:
+    """The limit pilot's physical limits of ``vehicle`` flown with ``gains`` (see the module docstring)."""
+    from ..physics.steady import steady_rotor
+    from ..planning.model import fit_thrust_inflow, sagged_full_throttle_voltage
+    from ..sim.models import compile_model
+    from ..sim.simulator import read_geometry
+
+    prop = vehicle.propulsion
+    mass = read_geometry(compile_model(vehicle)).mass
+    v_sag = sagged_full_throttle_voltage(prop, soc)
+    full = steady_rotor(1.0, v_sag, prop)
+    t_max = float(full.thrust)
+    a_t = 4.0 * t_max / mass
+    a_h = math.sqrt(max(a_t * a_t - GRAVITY * GRAVITY, 0.0))
+    theta = min(math.acos(min(1.0, GRAVITY / (margin * a_t))), LIMIT_TILT_CAP)
+    a_tilt = GRAVITY * math.tan(theta)
+    accel = min(margin * a_h, a_tilt)
+    cda = prop.drag.as_array()
+    brake_tilt = math.atan2(accel, GRAVITY)
+    brake_drag = AIR_DENSITY * drag_area_at_tilt(cda, brake_tilt) / (2.0 * mass)
+    # top speed: the fastest level flight over tilts up to the limit, each the smaller of the drag balance
+    # m g tanφ = ½ ρ CdA(φ) v² and the speed where the inflow v sinφ leaves each rotor under m g / (4 cosφ)
+    c0, c1, c2 = fit_thrust_inflow(float(full.omega), prop)
+    v_drag = v_thrust = 0.0
+    best = 0.0
+    for phi in np.linspace(math.radians(5.0), theta, 60):
+        vd = math.sqrt(2.0 * mass * GRAVITY * math.tan(phi) / (AIR_DENSITY * drag_area_at_tilt(cda, phi)))
+        need = mass * GRAVITY / (4.0 * math.cos(phi))
+        vt = vd
+        for v in np.linspace(0.0, vd, 201):
+            va = v * math.sin(phi)
+            if c0 + c1 * va + c2 * va * va < need:
+                vt = float(v)
+                break
+        if min(vd, vt) > best:
+            best, v_drag, v_thrust = min(vd, vt), vd, vt
+    return LimitDerivation(soc=soc, v_sag=v_sag, thrust_max=t_max, mass=mass, thrust_to_weight=a_t / GRAVITY,
+                           a_horizontal=a_h, a_tilt=a_tilt, accel=accel, brake_drag=brake_drag,
+                           top_speed_drag=v_drag, top_speed_thrust=v_thrust,
+                           attitude_bandwidth=float(min(gains.att_roll.kp, gains.att_pitch.kp)), tilt_limit=theta)
+
+
+def limit_gains(vehicle, gains, *, soc: float = LIMIT_SOC, margin: float = LIMIT_MARGIN):
+    """``gains`` with the limit pilot's tilt limit (:func:`derive_limits`) as their one ``max_tilt``."""
+    from dataclasses import replace
+
+    return replace(gains, max_tilt=derive_limits(vehicle, gains, soc=soc, margin=margin).tilt_limit)
+
+
+def limit_pilot(vehicle, gains, *, soc: float = LIMIT_SOC, margin: float = LIMIT_MARGIN) -> PilotParams:
+    """The limit pilot of ``vehicle`` flown with ``gains`` (module docstring)."""
+    from ..planning.model import BETAFLIGHT_MAX_RATE
+
+    d = derive_limits(vehicle, gains, soc=soc, margin=margin)
+    top = min(d.top_speed_drag, d.top_speed_thrust)
+    return PilotParams(switch_radius=0.25, top_speed=top, accel=d.accel, brake_decel=margin * d.accel,
+                       lateral_accel_limit=d.accel, turn_excursion=TURN_EXCURSION,
+                       min_turn_speed=min(MIN_TURN_SPEED, top), yaw_rate_limit=BETAFLIGHT_MAX_RATE,
+                       velocity_gain=d.attitude_bandwidth / VELOCITY_BANDWIDTH_RATIO, brake_drag=0.0,
+                       racing_line=1.0, gate_clearance=GATE_CLEARANCE)
+
+
+def _leg_directions(track, points: np.ndarray) -> np.ndarray:
+    """Top-view unit direction of each leg i → i+1, (N, 2); a stacked leg (no top-view length) takes the
+    flight direction of the gate it ends at."""
+    n = len(points)
+    out = np.zeros((n, 2))
+    for i in range(n):
+        j = (i + 1) % n
+        d = points[j, :2] - points[i, :2]
+        L = float(np.linalg.norm(d))
+        if L > 1e-6:
+            out[i] = d / L
+        else:
+            gate = track.gate_at(j)
+            yaw = gate.yaw if gate is not None else 0.0
+            out[i] = [math.cos(yaw), math.sin(yaw)]
+    return out
+
+
+def _turns(track, points: np.ndarray) -> np.ndarray:
+    """Signed heading change at each waypoint of the polygon ``points``, rad (positive: left)."""
+    d = _leg_directions(track, points)
+    h = np.arctan2(d[:, 1], d[:, 0])
+    return np.array([wrap_angle(float(h[i] - h[i - 1])) for i in range(len(points))])
+
+
+def racing_targets(track, params: PilotParams, drone_radius: float) -> tuple[np.ndarray, np.ndarray]:
+    """Aim points (N, 3), m, and turn-entry speeds (N,), m/s, of the racing line (module docstring).
+
+    Stacked gates (one over the other) are aimed at their centres.
+    """
+    from .pilot import stacked_waypoints
+
+    wps = np.array(track.waypoints_W, dtype=float)
+    stacked = stacked_waypoints(track)
+    turns = _turns(track, wps)
+    aim = wps.copy()
+    offsets = np.zeros(len(wps))
+    for i in range(len(wps)):
+        gate = track.gate_at(i)
+        if gate is None or stacked[i] > 0.5:
+            continue
+        room = max(0.5 * gate.width - drone_radius - params.gate_clearance, 0.0)
+        e = math.copysign(room * min(1.0, abs(turns[i]) / FULL_OFFSET_TURN), turns[i])
+        offsets[i] = e
+        aim[i] = wps[i] + e * gate.left_W
+    turns = _turns(track, aim)
+    v_turn = np.array([turn_entry_speed(abs(float(turns[i])), params.lateral_accel_limit, params.top_speed,
+                                        params.min_turn_speed, params.turn_excursion + abs(offsets[i]))
+                       for i in range(len(wps))])
+    return aim, v_turn
+
+
+def pilot_targets(track, params: PilotParams, drone_radius: float) -> tuple[np.ndarray, np.ndarray]:
+    """What the compiled pilot flies at: targets (N, 3), m, and turn-entry speeds (N,), m/s. The paper's pilot
+    flies at the waypoints with :func:`racemj.guidance.pilot.turn_speeds`; a racing-line pilot uses
+    :func:`racing_targets`."""
+    from .pilot import turn_speeds
+
+    if params.racing_line > 0.5:
+        return racing_targets(track, params, drone_radius)
+    return np.array(track.waypoints_W, dtype=float), turn_speeds(track, params)

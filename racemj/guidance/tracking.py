@@ -1,0 +1,224 @@
+"""The optimal pilot: track the time-optimal reference of :mod:`racemj.planning` with feed-forward.
+
+The plan (:func:`racemj.planning.plan.plan_lap`, cached) is made for the flown airframe with its
+thrust limit cut to :data:`THRUST_MARGIN` (the flown vehicle sags, and its drag and inflow differ a
+little from the planner's), then sampled densely (:func:`dense_reference`: the planner's own
+dynamics integrated between its nodes with the held commands) into a float matrix, columns ``REF_*``.
+
+At each position tick the compiled tracker (:func:`track_reference`) samples the reference at its
+own clock τ and commands::
+
+    a_des = r² (f_ref − g e_z) + K_p (p_ref − p) + K_v (r v_ref − v)      (x, y: the x–y design's kp, kd;
+    ψ_ref = ψ_ref(τ),  ω_ff = r ω_ref(τ)                                    z: the altitude design's)
+
+where ``f_ref`` is the planned specific thrust vector (collective thrust / m along the planned body
+z, which already carries the planned drag), so the cascade's collective ``m |a_des + g e_z|`` and
+tilt feed the planned thrust forward, and ``ω_ff`` (the planned body rates, from the trajectory's
+jerk as differential flatness gives them) is added to the attitude loop's rate output. The clock
+runs at ``r ≤ 1`` of real time: ``r = 1`` while the error ``|p_ref − p|`` stays below
+``ref_slow_err``, falling linearly to ``ref_min_rate`` at ``ref_slow_err + ref_slow_span``; a slowed
+reference asks ``r`` times the speed and ``r²`` times the acceleration.
+
+The run's tilt limit (the gains' ``max_tilt``, the one tilt limit) is raised for the optimal pilot to
+the plan's largest tilt plus :data:`TILT_HEADROOM` (at most :data:`TILT_CAP`), since the planner
+flies the full rigid body with no tilt bound; it is stated in the summary.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+from numba import njit
+
+from ..conventions import GRAVITY
+from .laws import wrap_angle
+from .params import PilotParams
+
+(REF_T, REF_PX, REF_PY, REF_PZ, REF_VX, REF_VY, REF_VZ, REF_FX, REF_FY, REF_FZ, REF_AX, REF_AY, REF_AZ, REF_YAW,
+ REF_WX, REF_WY, REF_WZ) = range(17)
+REF_COLS = 17
+"""Columns of a reference matrix: time (s), p_W (m), v_W (m/s), specific thrust f_W (m/s²), acceleration a_W
+(m/s²), yaw (rad), body rates ω_B (rad/s)."""
+
+THRUST_MARGIN = 0.9
+"""Share of the planner's full-throttle thrust the optimal pilot's reference is planned with, –."""
+SAMPLE_DT = 0.005
+"""Spacing of the dense reference samples, s (half the position tick)."""
+TILT_HEADROOM = math.radians(10.0)
+"""Tilt-limit headroom over the plan's largest tilt, rad."""
+TILT_CAP = math.radians(85.0)
+"""Largest tilt limit the optimal pilot's run is given, rad (thrust_vector_to_attitude works below 90°)."""
+SLOW_ERR = 0.3
+"""Tracking error at which the reference clock starts to slow, m."""
+SLOW_SPAN = 0.7
+"""Further error at which the clock reaches its slowest rate, m."""
+MIN_RATE = 0.3
+"""Slowest reference clock rate, –."""
+
+
+@dataclass(frozen=True, eq=False)
+class TrackingPilot:
+    """A pilot that tracks a reference trajectory (the optimal pilot).
+
+    Attributes:
+        name: ``"optimal"``.
+        reference: the dense reference, (M, REF_COLS).
+        params: the waypoint pilot whose switching counts gate passes and misses (the paper's).
+        gains: the run's gains (the tilt limit raised for the plan, see the module docstring).
+        kp, kv, kp_z, kv_z: tracking gains, 1/s² and 1/s.
+        slow_err, slow_span, min_rate: the reference clock's slow-down.
+        info: the plan's numbers for the summary (planned lap, solve time, cache, margin).
+    """
+
+    name: str
+    reference: np.ndarray
+    params: PilotParams
+    gains: object
+    kp: float
+    kv: float
+    kp_z: float
+    kv_z: float
+    slow_err: float = SLOW_ERR
+    slow_span: float = SLOW_SPAN
+    min_rate: float = MIN_RATE
+    info: dict = field(default_factory=dict)
+
+
+def _rot(q: np.ndarray) -> np.ndarray:
+    w, x, y, z = q / np.linalg.norm(q)
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def _row(model, t: float, x: np.ndarray) -> np.ndarray:
+    """One reference row from a planner state x (17,) at time t."""
+    R = _rot(x[6:10])
+    thrust = float(np.sum(x[13:17]))
+    f_W = R[:, 2] * thrust / model.mass
+    v_B = R.T @ x[3:6]
+    drag_B = -0.5 * model.rho * np.asarray(model.cda_B) * np.linalg.norm(v_B) * v_B
+    a_W = f_W + R @ drag_B / model.mass - np.array([0.0, 0.0, GRAVITY])
+    yaw = math.atan2(R[1, 0], R[0, 0])
+    return np.concatenate([[t], x[0:3], x[3:6], f_W, a_W, [yaw], x[10:13]])
+
+
+def dense_reference(model, traj, dt: float = SAMPLE_DT) -> np.ndarray:
+    """The planned run sampled every ~``dt`` s, (M, REF_COLS): the planner's dynamics integrated from each node
+    with its held command (:func:`racemj.planning.dynamics.rigid_body_step`)."""
+    from ..planning import dynamics as dyn
+
+    step = dyn.rigid_body_step(model, substeps=1)
+    rows = []
+    X = np.column_stack([traj.p_W, traj.v_W, traj.q_WB, traj.omega_B, traj.thrust])
+    for k in range(len(traj.t) - 1):
+        h_total = float(traj.t[k + 1] - traj.t[k])
+        n = max(1, int(math.ceil(h_total / dt)))
+        h = h_total / n
+        x = X[k].copy()
+        for i in range(n):
+            rows.append(_row(model, float(traj.t[k] + i * h), x))
+            x = np.asarray(step(x, traj.thrust_cmd[k], h)).ravel()
+    rows.append(_row(model, float(traj.t[-1]), X[-1]))
+    ref = np.array(rows)
+    ref[:, REF_YAW] = np.unwrap(ref[:, REF_YAW])
+    return np.ascontiguousarray(ref)
+
+
+def reference_tilt(ref: np.ndarray) -> float:
+    """Largest tilt of the reference's thrust direction, rad."""
+    f = ref[:, REF_FX:REF_FZ + 1]
+    return float(np.max(np.arccos(np.clip(f[:, 2] / np.maximum(np.linalg.norm(f, axis=1), 1e-9), -1.0, 1.0))))
+
+
+def margin_model(model, margin: float = THRUST_MARGIN):
+    """``model`` with its full-throttle thrust (and its fall with inflow) scaled by ``margin``."""
+    return replace(model, thrust_max=margin * model.thrust_max,
+                   thrust_max_poly=tuple(margin * c for c in model.thrust_max_poly),
+                   source=f"{model.source}; thrust x {margin:g} (optimal pilot's margin)")
+
+
+def optimal_pilot(vehicle, gains, track, *, margin: float = THRUST_MARGIN, settings=None,
+                  cache_folder=None) -> TrackingPilot:
+    """The optimal pilot of ``vehicle`` on ``track`` (``track.laps`` laps): plan (or read the cache), sample,
+    and set the tracking gains from the gains' x–y and altitude designs (their kp and kd)."""
+    from ..planning.model import quad_model_from_vehicle
+    from ..planning.plan import plan_lap
+    from .params import default_pilot
+
+    model = margin_model(quad_model_from_vehicle(vehicle), margin)
+    plan = plan_lap(model, track, laps=track.laps, settings=settings, cache_folder=cache_folder)
+    ref = dense_reference(model, plan.trajectory)
+    tilt = min(max(gains.max_tilt, reference_tilt(ref) + TILT_HEADROOM), TILT_CAP)
+    run_gains = replace(gains, max_tilt=tilt)
+    info = {"optimal_lap_s": float(plan.summary["lap_time_s"]),
+            "optimal_lap_times_s": [float(x) for x in plan.summary["lap_times_s"]],
+            "optimal_total_s": float(plan.summary["total_time_s"]),
+            "plan_solve_time_s": float(plan.summary.get("solve_time_s", math.nan)),
+            "plan_from_cache": bool(plan.from_cache), "plan_thrust_margin": float(margin),
+            "plan_max_speed_m_s": float(plan.summary.get("max_speed_m_s", math.nan)),
+            "plan_max_tilt_deg": math.degrees(reference_tilt(ref)), "run_max_tilt_deg": math.degrees(tilt)}
+    return TrackingPilot(name="optimal", reference=ref, params=default_pilot(), gains=run_gains,
+                         kp=gains.pos_x.kp, kv=gains.pos_x.kd, kp_z=gains.alt.kp, kv_z=gains.alt.kd, info=info)
+
+
+@njit(cache=True)
+def track_reference(p, s, m, qpos, qvel, ref, dt: float, x_com: float, y_com: float) -> float:
+    """One tracker tick (module docstring): writes ``s.acc_des``, ``s.yaw_ref``, ``s.rate_ff``, the clock and the
+    error metrics; returns the reference speed ``r |v_ref|`` (m/s) for the trace."""
+    n = ref.shape[0]
+    tau = s.ref_time
+    row = s.ref_row
+    while row + 1 < n and ref[row + 1, 0] <= tau:
+        row += 1
+    s.ref_row = row
+    if row + 1 < n:
+        t0 = ref[row, 0]
+        t1 = ref[row + 1, 0]
+        w = min(max((tau - t0) / (t1 - t0), 0.0), 1.0) if t1 > t0 else 0.0
+        extra = 0.0
+        nxt = row + 1
+    else:
+        w = 0.0
+        extra = tau - ref[n - 1, 0]
+        nxt = row
+    px = ref[row, REF_PX] + w * (ref[nxt, REF_PX] - ref[row, REF_PX])
+    py = ref[row, REF_PY] + w * (ref[nxt, REF_PY] - ref[row, REF_PY])
+    pz = ref[row, REF_PZ] + w * (ref[nxt, REF_PZ] - ref[row, REF_PZ])
+    vx = ref[row, REF_VX] + w * (ref[nxt, REF_VX] - ref[row, REF_VX])
+    vy = ref[row, REF_VY] + w * (ref[nxt, REF_VY] - ref[row, REF_VY])
+    vz = ref[row, REF_VZ] + w * (ref[nxt, REF_VZ] - ref[row, REF_VZ])
+    ff = 1.0
+    if extra > 0.0:  # past the end: straight on at the last velocity, no feed-forward but gravity
+        px += vx * extra
+        py += vy * extra
+        pz += vz * extra
+        ff = 0.0
+    fx = ff * (ref[row, REF_FX] + w * (ref[nxt, REF_FX] - ref[row, REF_FX]))
+    fy = ff * (ref[row, REF_FY] + w * (ref[nxt, REF_FY] - ref[row, REF_FY]))
+    fz = ff * (ref[row, REF_FZ] + w * (ref[nxt, REF_FZ] - ref[row, REF_FZ])) + (1.0 - ff) * GRAVITY
+    yaw = ref[row, REF_YAW] + w * (ref[nxt, REF_YAW] - ref[row, REF_YAW])
+    ex = px - x_com
+    ey = py - y_com
+    ez = pz - qpos[2]
+    err = math.sqrt(ex * ex + ey * ey + ez * ez)
+    rate = 1.0 - (err - p.ref_slow_err) / p.ref_slow_span
+    rate = min(1.0, max(p.ref_min_rate, rate))
+    r2 = rate * rate
+    s.acc_des[0] = r2 * fx + p.track_kp * ex + p.track_kv * (rate * vx - qvel[0])
+    s.acc_des[1] = r2 * fy + p.track_kp * ey + p.track_kv * (rate * vy - qvel[1])
+    s.acc_des[2] = r2 * (fz - GRAVITY) + p.track_kp_z * ez + p.track_kv_z * (rate * vz - qvel[2])
+    s.yaw_ref = wrap_angle(yaw)
+    for i in range(3):
+        s.rate_ff[i] = ff * rate * (ref[row, REF_WX + i] + w * (ref[nxt, REF_WX + i] - ref[row, REF_WX + i]))
+    s.ref_rate = rate
+    s.track_err = err
+    s.ref_time = tau + rate * dt
+    if s.passed >= 1:
+        m.track_err_sq += err * err
+        m.track_ticks += 1.0
+        m.track_err_max = max(m.track_err_max, err)
+    m.ref_rate_min = min(m.ref_rate_min, rate)
+    return rate * math.sqrt(vx * vx + vy * vy + vz * vz)
