@@ -196,10 +196,30 @@ def racing_targets(track, params: PilotParams, drone_radius: float) -> tuple[np.
         offsets[i] = e
         aim[i] = wps[i] + e * gate.left_W
     turns = _turns(track, aim)
-    v_turn = np.array([turn_entry_speed(abs(float(turns[i])), params.lateral_accel_limit, params.top_speed,
-                                        params.min_turn_speed, params.turn_excursion + abs(offsets[i]))
+    v_turn = np.array([racing_turn_speed(abs(float(turns[i])), params, params.turn_excursion + abs(offsets[i]))
                        for i in range(len(wps))])
+    # a turn may be entered no faster than the next one can still be braked for on the leg between
+    n = len(wps)
+    legs = np.linalg.norm(np.roll(aim, -1, axis=0) - aim, axis=1)
+    for _ in range(2):
+        for i in range(n - 1, -1, -1):
+            j = (i + 1) % n
+            v_turn[i] = min(v_turn[i], math.sqrt(v_turn[j] ** 2 + 2.0 * params.brake_decel
+                                                 * max(legs[i] - params.switch_radius, 0.0)))
     return aim, v_turn
+
+
+def racing_turn_speed(delta_psi: float, params: PilotParams, excursion: float) -> float:
+    """Turn-entry speed whose swing-wide, ``v²(1 − cos Δψ)/a_lat`` on the arc plus ``v τ sin Δψ`` flown before the
+    velocity loop (time constant ``τ = 1/velocity_gain``) has turned, stays within ``excursion`` (m), m/s;
+    clipped to [min_turn_speed, top_speed]."""
+    A = (1.0 - math.cos(delta_psi)) / params.lateral_accel_limit
+    B = math.sin(min(delta_psi, 0.5 * math.pi)) / params.velocity_gain
+    if A <= 1e-12:
+        v = params.top_speed if B <= 1e-12 else excursion / B
+    else:
+        v = (-B + math.sqrt(B * B + 4.0 * A * excursion)) / (2.0 * A)
+    return min(params.top_speed, max(params.min_turn_speed, v))
 
 
 def pilot_targets(track, params: PilotParams, drone_radius: float) -> tuple[np.ndarray, np.ndarray]:

@@ -12,7 +12,8 @@ One call of :func:`pilot_update` per control tick:
    reached where eq 8 switches — and rises at most at ``accel``.
 4. **Velocity**: the horizontal velocity command points straight at the target.
 5. **Altitude**: ``z_ref`` moves linearly from the previous waypoint's altitude to the
-   target's along the leg (the waypoint altitude on flat tracks).
+   target's over the first ``Z_LEAD`` of the leg (the waypoint altitude on flat tracks); a stacked gate
+   (over or under the last) is approached only once at its height.
 
 ``out`` holds the command and is the pilot's memory (ψ_ref and speed from the last tick):
 initialise it with :func:`pilot_reset`. :class:`PilotReference` is the same pilot in plain
@@ -59,6 +60,14 @@ OUT_SPEED = 4     # speed command, m/s
 OUT_DIST = 5      # horizontal distance to the target after switching, m
 OUT_EVENT = 6     # what happened this tick, an EVENT_* code
 OUT_SIZE = 7
+
+Z_LEAD = 0.6
+"""Share of a leg (top view) over which the altitude reference moves to the target's altitude, –: the drone is
+at the gate's height before it reaches the gate (so it meets no bar); flat tracks are not affected."""
+STACK_HOLD_M = 2.0
+"""How far back on its approach side the pilot holds before a stacked gate until at its height, m."""
+STACK_ALIGN = 0.25
+"""Altitude error, as a share of the stacked gate's opening height, below which the pilot goes for it, –."""
 
 EVENT_NONE = 0
 EVENT_REACHED = 1   # eq 8: within the switch radius; the next waypoint is the target
@@ -150,6 +159,14 @@ def pilot_step(px: float, py: float, pz: float, prev_px: float, prev_py: float, 
         tx = waypoints[target, 0]
         ty = waypoints[target, 1]
 
+    v_entry = v_turn[target]
+    if stacked[target] > 0.5 and gates[target, GATE_HAS] > 0.5 and \
+            abs(pz - waypoints[target, 2]) > STACK_ALIGN * gates[target, GATE_HEIGHT]:
+        # a gate over or under the last one: hold back on its approach side until down (or up) at its height,
+        # so the drone does not meet the gate's bar on the way (Split-S)
+        tx = tx - STACK_HOLD_M * math.cos(gates[target, GATE_YAW])
+        ty = ty - STACK_HOLD_M * math.sin(gates[target, GATE_YAW])
+        v_entry = 0.0  # stop there
     dx = tx - px
     dy = ty - py
     dist = math.sqrt(dx * dx + dy * dy)
@@ -159,10 +176,10 @@ def pilot_step(px: float, py: float, pz: float, prev_px: float, prev_py: float, 
 
     # the turn starts where eq 8 switches, switch_radius before the waypoint: brake for that point
     if params[P_BRAKE_DRAG] > 0.0:
-        v_profile = speed_command_drag(dist - params[P_SWITCH_RADIUS], v_turn[target], params[P_TOP_SPEED],
+        v_profile = speed_command_drag(dist - params[P_SWITCH_RADIUS], v_entry, params[P_TOP_SPEED],
                                        params[P_BRAKE_DECEL], params[P_BRAKE_DRAG])
     else:
-        v_profile = speed_command(dist - params[P_SWITCH_RADIUS], v_turn[target], params[P_TOP_SPEED],
+        v_profile = speed_command(dist - params[P_SWITCH_RADIUS], v_entry, params[P_TOP_SPEED],
                                   params[P_BRAKE_DECEL])
     speed = min(v_profile, out[OUT_SPEED] + params[P_ACCEL] * dt)
     out[OUT_SPEED] = speed
@@ -178,6 +195,7 @@ def pilot_step(px: float, py: float, pz: float, prev_px: float, prev_py: float, 
     ly = ty - waypoints[prev, 1]
     leg = math.sqrt(lx * lx + ly * ly)
     frac = min(1.0, max(0.0, 1.0 - dist / leg)) if leg > 1e-9 else 1.0  # a stacked leg: straight to its altitude
+    frac = min(1.0, frac / Z_LEAD)  # at the target's altitude before the gate, not just at it
     out[OUT_Z_REF] = waypoints[prev, 2] + frac * (waypoints[target, 2] - waypoints[prev, 2])
     out[OUT_DIST] = dist
     out[OUT_EVENT] = event
@@ -250,7 +268,7 @@ class PilotReference:
         v_cmd = self.speed * to_target / dist if dist > 0.0 else np.zeros(2)
         prev = wps[self.target - 1]
         leg = float(np.hypot(*(wps[self.target, :2] - prev[:2])))
-        frac = float(np.clip(1.0 - dist / leg, 0.0, 1.0))
+        frac = min(1.0, float(np.clip(1.0 - dist / leg, 0.0, 1.0)) / Z_LEAD) if leg > 1e-9 else 1.0
         z_ref = float(prev[2] + frac * (wps[self.target, 2] - prev[2]))
         return PilotCommand(self.target, self.psi_ref, v_cmd, z_ref, self.speed, dist, event)
 
