@@ -359,7 +359,13 @@ def test_altitude_reference_follows_the_leg_between_waypoint_altitudes():
     p = default_pilot()
     out = np.zeros(OUT_SIZE)
     pilot_reset(out, 0.0, 0.0, 2.0)
-    # a quarter of the way along leg 1 -> 2 (target index 1): z = 2 + 0.25 · (4 − 2)
+    # a quarter of the way along leg 1 -> 2 (target index 1): the altitude moves over the first Z_LEAD of the
+    # leg (issue 13: at the gate's height before the gate), z = 2 + (0.25 / Z_LEAD) · (4 − 2)
+    from racemj.guidance.pilot import Z_LEAD
+
     pilot_update(5.0, 0.0, 2.0, 5.0, 0.0, 2.0, 1, track.waypoints_W, track.gate_array(),
                  turn_speeds(track, p), p.as_array(), 0.01, out)
-    assert out[OUT_Z_REF] == pytest.approx(2.5)
+    assert out[OUT_Z_REF] == pytest.approx(2.0 + 2.0 * 0.25 / Z_LEAD)
+    pilot_update(15.0, 0.0, 2.0, 15.0, 0.0, 2.0, 1, track.waypoints_W, track.gate_array(),
+                 turn_speeds(track, p), p.as_array(), 0.01, out)
+    assert out[OUT_Z_REF] == pytest.approx(4.0)  # past Z_LEAD of the leg: the target's altitude

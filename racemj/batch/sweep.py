@@ -53,7 +53,8 @@ TABLE_COLUMNS: dict[str, str] = {
     "energy_wh": "float64", "charge_mah": "float64", "min_battery_v": "float64", "peak_current_a": "float64",
     "saturation_time_s": "float64", "gate_misses": "int64", "effort_v_max": "float64", "effort_v_min": "float64",
     "thrust_dev_n_max": "float64", "thrust_dev_n_min": "float64", "hover_thrust_n": "float64",
-    "peak_thrust_n": "float64", "splits_s": "string",
+    "peak_thrust_n": "float64", "splits_s": "string", "pilot": "string", "mean_current_a": "float64",
+    "optimal_lap_s": "float64", "tracking_rms_m": "float64", "tracking_max_m": "float64",
 }
 
 
@@ -105,6 +106,8 @@ class RunSpec:
         parts = [self.airframe_label, self.track_label, f"l{self.laps}", f"s{self.seed}"]
         if self.gains_hash:
             parts.append(f"g{self.gains_hash[:6]}")
+        if self.pilot:  # the paper's pilot (the default) names no pilot: plain runs keep their ids
+            parts.append(f"p{self.pilot}" if self.pilot == self.pilot_hash else f"p{self.pilot_hash[:6]}")
         parts.append(_digest(config.encode())[:8])
         return "__".join(_safe(p) for p in parts)
 
@@ -113,7 +116,7 @@ class RunSpec:
         return {"run_id": self.run_id, "airframe": self.airframe_label, "airframe_source": self.airframe,
                 "track": self.track_label, "track_source": self.track, "laps": self.laps,
                 "gains": Path(self.gains).name if self.gains else "", "seed": self.seed,
-                "pilot": Path(self.pilot).name if self.pilot else "", "timeout_s": self.timeout_s,
+                "pilot": Path(self.pilot).name if self.pilot else "paper", "timeout_s": self.timeout_s,
                 "start_offset_m": start_offset(self.seed).tolist()}
 
 
@@ -225,12 +228,20 @@ def expand_runs(airframes: Sequence[str], tracks: Sequence[str], laps: int = 1, 
         for g in gains_files:
             load_gains(g)  # a bad gains file is a user error, not a failed run
             gain_sets.append((str(g), _file_hash(Path(g), "--gains")))
-    pilot_hash = ""
-    if pilot:
-        from ..guidance.params import load_pilot
+    from ..guidance.select import check_pilot, is_pilot_file
 
-        load_pilot(pilot)
-        pilot_hash = _file_hash(Path(pilot), "--pilot")
+    pilots = [("", "")]
+    if pilot:
+        pilots = []
+        for item in ([str(pilot)] if Path(str(pilot)).is_file() else str(pilot).split(",")):
+            name = check_pilot(item.strip())
+            if is_pilot_file(name):
+                from ..guidance.params import load_pilot
+
+                load_pilot(name)
+                pilots.append((name, _file_hash(Path(name), "--pilot")))
+            else:
+                pilots.append(("", "") if name == "paper" else (name, name))
     if timeout_s is not None and not (isinstance(timeout_s, (int, float)) and math.isfinite(timeout_s)
                                       and timeout_s > 0):
         raise RacemjError(f"--timeout = {timeout_s!r}: a time in seconds > 0")
@@ -239,11 +250,12 @@ def expand_runs(airframes: Sequence[str], tracks: Sequence[str], laps: int = 1, 
         for t, t_label, t_hash in circuits:
             for g, g_hash in gain_sets:
                 for seed in range(seeds):
-                    spec = RunSpec(a, a_label, a_hash, t, t_label, t_hash, laps, g, g_hash, seed,
-                                   str(pilot) if pilot else "", pilot_hash, timeout_s)
-                    if spec.run_id not in seen:
-                        seen.add(spec.run_id)
-                        runs.append(spec)
+                    for pl, pl_hash in pilots:
+                        spec = RunSpec(a, a_label, a_hash, t, t_label, t_hash, laps, g, g_hash, seed,
+                                       pl, pl_hash, timeout_s)
+                        if spec.run_id not in seen:
+                            seen.add(spec.run_id)
+                            runs.append(spec)
     return runs
 
 
@@ -307,7 +319,12 @@ def compute_run(spec: RunSpec) -> tuple[str, Episode | dict]:
             from ..analysis.autogains import ensure_gains
 
             gains = ensure_gains(vehicle, quiet=True)
-        pilot = _pilot(spec.pilot)
+        if spec.pilot and spec.pilot == spec.pilot_hash:  # a named pilot (limit, optimal)
+            from ..guidance.select import resolve_pilot
+
+            pilot, gains = resolve_pilot(spec.pilot, vehicle, gains, track)
+        else:
+            pilot = _pilot(spec.pilot)
         sim = Simulator(vehicle, gains=gains, track=track, pilot=pilot)
         episode = fly(vehicle, track, gains=gains, pilot=pilot, sim=sim, timeout_s=spec.timeout_s)
         af = vehicle.airframe
@@ -428,6 +445,9 @@ def summary_row(summary: dict) -> dict:
                 "energy_wh", "charge_mah", "min_battery_v", "peak_current_a", "saturation_time_s"):
         row[key] = _num(summary.get(key))
     row["gate_misses"] = summary.get("gate_misses")
+    row["pilot"] = run.get("pilot") or "paper"
+    for key in ("mean_current_a", "optimal_lap_s", "tracking_rms_m", "tracking_max_m"):
+        row[key] = _num(summary.get(key))
     return row
 
 

@@ -71,7 +71,13 @@ def add_run_flags(p: argparse.ArgumentParser, *, laps_default: str = "the track 
                        help="controller gains YAML files, one gain set each (default: the model's tuned gains)")
     else:
         p.add_argument("--gains", metavar="FILE", help="controller gains YAML (default: the model's tuned gains)")
-    p.add_argument("--pilot", metavar="FILE", help="pilot parameters YAML (default: racemj/guidance/default_pilot.yaml)")
+    if many_gains:
+        p.add_argument("--pilot", metavar="PILOTS", help="comma list of pilots: paper, limit, optimal or pilot "
+                                                          "parameter YAML files (default: paper)")
+    else:
+        p.add_argument("--pilot", metavar="PILOT", help="paper (default: racemj/guidance/default_pilot.yaml), limit "
+                                                        "(limits from the airframe), optimal (tracks the time-optimal "
+                                                        "plan) or a pilot parameter file .yaml/.yml")
     p.add_argument("--timeout", type=time_s, metavar="S",
                    help="simulated-time limit, s, > 0 (default: 20 s + the laps at 3 m/s)")
 

@@ -95,10 +95,11 @@ def _check_display() -> None:
 def load_run_inputs(args):
     """Vehicle, track (with ``--laps``), gains and pilot of the run flags (each error names its file)."""
     from ..control.gains import load_gains
-    from ..guidance.params import load_pilot
+    from ..guidance.select import check_pilot, resolve_pilot
     from ..tracks import load_track
     from ..vehicle import load_vehicle
 
+    check_pilot(args.pilot)  # a bad name is reported before anything is loaded
     vehicle = load_vehicle(args.airframe)
     track = load_track(args.track)
     if args.laps is not None:
@@ -109,7 +110,7 @@ def load_run_inputs(args):
         from ..analysis.autogains import ensure_gains
 
         gains = ensure_gains(vehicle, quiet=bool(getattr(args, "quiet", False)))
-    pilot = load_pilot(args.pilot) if args.pilot else None
+    pilot, gains = resolve_pilot(args.pilot, vehicle, gains, track)
     return vehicle, track, gains, pilot
 
 

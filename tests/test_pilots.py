@@ -1,0 +1,81 @@
+"""Pilot selection, the limit pilot, gate bars (issue 13)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from racemj.conventions import GRAVITY
+from racemj.errors import RacemjError
+from racemj.guidance.limit import LIMIT_MARGIN, LIMIT_TILT_CAP, derive_limits, limit_gains, limit_pilot
+from racemj.guidance.select import check_pilot
+from racemj.sim.models import gains_for
+from racemj.sim.runner import fly
+from racemj.sim.simulator import Simulator
+from racemj.sim.state import ExitStatus, Mode
+from racemj.tracks import load_track
+from racemj.vehicle import load_vehicle
+
+
+def test_limit_parameters_follow_thrust_to_weight_closed_form():
+    for name in ("SY250", "SY200"):
+        v = load_vehicle(name)
+        g = gains_for(v)
+        d = derive_limits(v, g)
+        a_t = 4 * d.thrust_max / d.mass
+        assert d.a_horizontal == pytest.approx(math.sqrt(a_t ** 2 - GRAVITY ** 2), rel=1e-12)
+        tilt = min(math.acos(GRAVITY / (LIMIT_MARGIN * a_t)), LIMIT_TILT_CAP)
+        assert d.tilt_limit == pytest.approx(tilt, rel=1e-12)
+        p = limit_pilot(v, g)
+        assert p.accel == pytest.approx(min(LIMIT_MARGIN * d.a_horizontal, GRAVITY * math.tan(tilt)), rel=1e-12)
+        assert p.brake_decel == pytest.approx(LIMIT_MARGIN * p.accel, rel=1e-12)
+        assert limit_gains(v, g).max_tilt == pytest.approx(tilt)
+    # the heavier frame (SY250, 578 g vs SY200, 567 g; same motors) has the lower T/W and horizontal acceleration
+    heavy, light = derive_limits(load_vehicle("SY250"), gains_for(load_vehicle("SY250"))), \
+        derive_limits(load_vehicle("SY200"), gains_for(load_vehicle("SY200")))
+    assert heavy.mass > light.mass and heavy.a_horizontal < light.a_horizontal
+
+
+def test_pilot_names_and_files():
+    assert check_pilot(None) == "paper" and check_pilot("Limit") == "limit" and check_pilot("x.yml") == "x.yml"
+    with pytest.raises(RacemjError, match="one of paper, limit, optimal"):
+        check_pilot("fast")
+
+
+def test_paper_pilot_square_unchanged():
+    # measured before issue 13's changes (commit 17a4cca): racemj fly SY250 square --json -> lap_time_s 9.52
+    r = fly(load_vehicle("SY250"), load_track("square")).result
+    assert r.status == ExitStatus.COMPLETED and r.lap_time_s == pytest.approx(9.52, abs=1e-9)
+
+
+def test_limit_pilot_square_current():
+    v = load_vehicle("SY250")
+    g = gains_for(v)
+    r = fly(v, load_track("square"), gains=limit_gains(v, g), pilot=limit_pilot(v, g)).result
+    assert r.status == ExitStatus.COMPLETED and r.gate_misses == 0
+    assert r.mean_current_a >= 25.0  # issue 13: real racing draws 30-50 A
+    assert r.peak_current_a <= 1.05 * v.propulsion.esc.current_limit
+    assert r.lap_time_s < 9.52  # faster than the paper pilot
+
+
+def test_gate_bars_crash():
+    track = load_track("square")
+    gate = track.gates[0]
+    bars = gate.bars_W()
+    assert bars.shape == (2, 7)  # opening 1.1..2.9 m: a top bar and a bottom bar
+    assert bars[0, 2] == pytest.approx(gate.center_W[2] + 0.5 * gate.height + gate.pole_radius)
+    sim = Simulator(load_vehicle("SY250"), track=track)
+    for pos, want in ((gate.center_W, ExitStatus.RUNNING), (0.5 * (bars[0, :3] + bars[0, 3:6]), ExitStatus.CRASH_GATE),
+                      (gate.center_W + [0, 0, 0.5 * gate.height - 0.05], ExitStatus.CRASH_GATE)):
+        sim.reset(np.array(pos, float), 0.0)
+        sim.set_command(Mode.POSITION, (*pos[:3], 0.0))
+        assert ExitStatus(sim.step(2)) == want
+
+
+def test_sweep_pilots_distinct_run_ids():
+    from racemj.batch.sweep import expand_runs
+
+    runs = expand_runs(["SY250"], ["square"], pilot="paper,limit,optimal")
+    ids = [r.run_id for r in runs]
+    assert len(set(ids)) == 3 and "plimit" in ids[1] and "poptimal" in ids[2]
+    assert expand_runs(["SY250"], ["square"])[0].run_id == ids[0]  # the paper's id is the plain one
