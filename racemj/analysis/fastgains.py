@@ -8,7 +8,9 @@ set by ``(ω_n, ζ)`` on plants in m/s² (mass cancels). So the reference airfra
 (SY250, ``models/SY250/gains.yaml``) carry over to another airframe by
 
 * rate loops (roll, pitch, yaw): ``kp, ki ∝ I_axis`` (same crossover ω_c on ``1/(I s)``) and
-  ``kd ∝ I_axis · τ`` (the derivative zero keeps its place relative to the motor pole ``1/τ``);
+  ``kd ∝ I_axis · τ`` (the derivative zero keeps its place relative to the motor pole ``1/τ``); yaw
+  crosses over far above ``1/τ``, where its plant is ``yaw_lead/(I_zz s)``
+  (:class:`~racemj.analysis.linearize.LoopPlants`), so its gains also scale by ``yaw_lead_ref/yaw_lead``;
   roll/pitch output limits = the airframe's torque authority about hover
   (:func:`racemj.control.allocation.torque_authority`, via the design's ``_with_torque_authority``),
   integral limit 0.2 × that (as the design);
@@ -16,9 +18,10 @@ set by ``(ω_n, ζ)`` on plants in m/s² (mass cancels). So the reference airfra
   scaling keeps, and the altitude plant's motor lag).
 
 A motor much slower than the reference's cannot hold the reference crossover with margin. The *ladder*
-then slows the rate loops by ``s`` (``kp ∝ s``, ``ki ∝ s²``, ``kd ∝ s``: crossover ``s·ω_c``) and the
-attitude loop by the same ``s`` (it must stay 3× slower), trying ``s`` = 1, then ``τ_ref/τ`` and a few
-steps below. Every rung is checked with the design's own linear metrics on the airframe's plants
+then slows the whole cascade by ``s`` — rate loops ``kp ∝ s``, ``ki ∝ s²``, ``kd ∝ s`` (crossover ``s·ω_c``),
+attitude ``kp ∝ s``, position and altitude ``ω_n ∝ s`` (``kp ∝ s²``, ``ki ∝ s³``, ``kd ∝ s``) — so every
+loop keeps its shape and the bandwidth separation between nested loops is kept; it tries ``s`` = 1, then
+``τ_ref/τ`` and a few steps below. Every rung is checked with the design's own linear metrics on the airframe's plants
 (:func:`racemj.analysis.design.loop_metrics`, :func:`~racemj.analysis.design.check_metrics`): it is
 accepted when every loop is stable with the required gain and phase margins and the bandwidth separation
 (the *robustness* requirements). Misses of the step-response ranges or of the design step's effort are
@@ -53,9 +56,9 @@ class FastGains:
 
     Attributes:
         gains: the cascade gains.
-        method: ``scaled`` (the reference scaled, bandwidth kept), ``scaled-slow`` (rate/attitude bandwidth
+        method: ``scaled`` (the reference scaled, bandwidth kept), ``scaled-slow`` (the cascade's bandwidth
             lowered by ``slowdown``) or ``full`` (the full design, after every rung failed).
-        slowdown: rate/attitude bandwidth factor ``s`` of the accepted rung (1 for ``scaled``; NaN for ``full``).
+        slowdown: cascade bandwidth factor ``s`` of the accepted rung (1 for ``scaled``; NaN for ``full``).
         loops: per loop, its metrics (:data:`racemj.analysis.design.METRIC_KEYS`) and ``misses`` (list).
         fallback_reason: why the scaled rungs were rejected (``full`` only), else ``""``.
         seconds: wall time of the call, s.
@@ -114,7 +117,7 @@ def scale_gains(ref_gains: CascadeGains, ref_plants, plants, limited: CascadeGai
             :class:`~racemj.analysis.linearize.LoopPlants` and the airframe's.
         limited: gains whose roll/pitch rate output and integral limits are the airframe's torque
             authority (only those limits are taken from it).
-        slowdown: rate/attitude bandwidth factor ``s`` (1 keeps the reference bandwidth).
+        slowdown: cascade bandwidth factor ``s`` (1 keeps the reference bandwidth).
     """
     tau_ratio = plants.tau_motor / ref_plants.tau_motor
     s = slowdown
@@ -122,12 +125,18 @@ def scale_gains(ref_gains: CascadeGains, ref_plants, plants, limited: CascadeGai
     for axis, name in enumerate(("rate_roll", "rate_pitch", "rate_yaw")):
         g = ref_gains.loop(name)
         k = plants.inertia[axis] / ref_plants.inertia[axis]
+        if axis == 2:  # yaw crosses over far above 1/τ, where its plant is yaw_lead/(I s): keep that gain
+            k *= ref_plants.yaw_lead / plants.yaw_lead
         lim = limited.loop(name)
         loops[name] = replace(g, kp=g.kp * k * s, ki=g.ki * k * s * s, kd=g.kd * k * tau_ratio * s,
                               out_min=lim.out_min, out_max=lim.out_max, i_limit=lim.i_limit)
     for name in ("att_roll", "att_pitch", "att_yaw"):
         g = ref_gains.loop(name)
         loops[name] = replace(g, kp=g.kp * s, ki=g.ki * s * s)
+    if s != 1.0:
+        for name in ("pos_x", "pos_y", "alt"):
+            g = ref_gains.loop(name)
+            loops[name] = replace(g, kp=g.kp * s * s, ki=g.ki * s**3, kd=g.kd * s)
     return replace(ref_gains, **loops)
 
 
