@@ -1,0 +1,83 @@
+"""``racemj optimize``: multi-objective design of the airframe over the frame family, every candidate flown."""
+
+from __future__ import annotations
+
+import sys
+
+
+def cmd_optimize(args) -> int:
+    from ..io import probe_dir
+    from ..optimize.problem import load_problem
+    from ..optimize.report import write_outputs
+    from ..optimize.run import run_optimization
+
+    problem = load_problem(args.problem)
+    probe_dir(args.out, "--out")
+    if not args.quiet:
+        from .progress import compile_notice
+
+        compile_notice()
+    import os
+
+    jobs = args.jobs or os.cpu_count() or 1
+    res = run_optimization(problem, args.out, seed=args.seed, jobs=jobs, backend=args.backend, address=args.address,
+                           pop=args.pop, gen=args.gen, seeds=not args.no_seeds, progress=not args.quiet)
+    summary = write_outputs(res, str(args.out))
+    tot = summary["cost_per_candidate_s"].get("total")
+    print(f"{summary['evaluated']} candidates ({summary['feasible']} feasible; {res.computed} computed, "
+          f"{res.cached} from the store) in {res.wall_s:.0f} s"
+          + (f"; {tot['median']:.2f} s median per flown candidate" if tot else ""))
+    print(f"front: {len(res.front)} designs → {args.out}/front.md, {args.out}/front/*.yaml; knee {summary['knee']}, "
+          f"utopia pick {summary['utopia_pick']}, best seed {summary['best_seed']}")
+    print(f"report: {args.out}/report.md")
+    return 0
+
+
+def _seed(text: str) -> int:
+    import argparse
+
+    try:
+        n = int(str(text).strip())
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: an integer >= 0") from None
+    if n < 0:
+        raise argparse.ArgumentTypeError(f"{text!r}: an integer >= 0")
+    return n
+
+
+def _pop(text: str) -> int:
+    import argparse
+
+    from .common import positive_int
+
+    n = positive_int(text)
+    if n < 4:
+        raise argparse.ArgumentTypeError(f"{text!r}: a population of at least 4")
+    return n
+
+
+def register(sub) -> None:
+    from .common import add_quiet, positive_int
+
+    p = sub.add_parser("optimize", help="multi-objective airframe design (NSGA-II), every candidate built and flown",
+                       description="Optimise the airframe (shape, wheelbases, arm angles and size, propeller, motor KV, "
+                                   "battery) for the objectives of a problem file with pymoo NSGA-II. Every candidate "
+                                   "is built, gets its own (fast) gains and is flown on the problem's tracks; results "
+                                   "are cached per candidate in OUT/candidates, so an interrupted run resumes and the "
+                                   "same seed gives the same front. Writes OUT/front.{md,csv}, OUT/front/*.yaml, "
+                                   "OUT/figures/*.png and OUT/report.md.")
+    p.add_argument("--problem", default="default", metavar="FILE",
+                   help="'default' (racemj/optimize/default_problem.yaml) or a problem YAML file")
+    p.add_argument("--seed", type=_seed, default=0, metavar="N",
+                   help="random seed of the optimiser (default 0)")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder (and result store)")
+    p.add_argument("-j", "--jobs", type=positive_int, default=None, metavar="N",
+                   help="parallel evaluations (default: all cores; 1 = in this process)")
+    p.add_argument("--backend", choices=("local", "ray"), default="local",
+                   help="local process pool, or Ray tasks (pip install 'racemj[cluster]')")
+    p.add_argument("--address", default=None, metavar="ADDR", help="Ray cluster address (--backend ray)")
+    p.add_argument("--pop", type=_pop, default=None, metavar="N", help="population size (default: the problem's)")
+    p.add_argument("--gen", type=positive_int, default=None, metavar="N", help="generations (default: the problem's)")
+    p.add_argument("--no-seeds", action="store_true", help="do not evaluate the 15 seed frames for the report")
+    add_quiet(p)
+    p.set_defaults(func=cmd_optimize)
