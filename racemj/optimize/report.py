@@ -27,6 +27,8 @@ from .problem import OBJECTIVES, REAL_VARIABLES
 
 VALUE_KEYS = ("shape",) + tuple(REAL_VARIABLES) + ("cells",)
 SHAPE_COLORS = {"SY": "tab:blue", "NSY": "tab:orange", "HS": "tab:green"}
+LAP_RESOLUTION_S = 0.011
+"""Lap times are differences of gate-pass times taken on the 100 Hz position tick: 0.01 s apart (plus rounding)."""
 _METRIC_COLUMNS = ("lap_time_mean_s", "lap_time_worst_s", "energy_per_lap_wh", "mass_kg", "peak_current_a", "effort_v")
 
 
@@ -312,7 +314,8 @@ def write_outputs(result, out_rel: str | None = None) -> dict:
         "objectives": list(problem.objectives), "lap_time_mode": problem.lap_time_mode, "tracks": list(problem.tracks),
         "pilot": result.pilot if hasattr(result, "pilot") else None,
         "evaluated": len(result.records), "feasible": sum(r["feasible"] for r in result.records),
-        "computed_this_run": result.computed, "read_from_store": result.cached, "wall_s": result.wall_s,
+        "computed_this_run": result.computed, "read_from_store": result.cached,
+        "seeds_computed_this_run": result.seeds_computed, "wall_s": result.wall_s,
         "front": [r["name"] for r in result.front],
         "knee": result.front[knee]["name"] if knee is not None else None,
         "utopia_pick": result.front[utopia]["name"] if utopia is not None else None,
@@ -358,7 +361,8 @@ def report_text(result, summary, front_rows, knee, utopia, seed_table, best_seed
     c = summary["cost_per_candidate_s"]
     tot = c.get("total")
     lines += [f"Evaluated {summary['evaluated']} distinct candidates ({summary['feasible']} feasible; "
-              f"{summary['computed_this_run']} computed in this run, {summary['read_from_store']} read from the store), "
+              f"{summary['computed_this_run']} computed in this run, {summary['read_from_store']} read from the store; "
+              f"{len(result.seeds)} seed frames, {summary['seeds_computed_this_run']} of them computed), "
               f"wall time {summary['wall_s']:.0f} s. Infeasible by stage: "
               + (", ".join(f"{k} {v}" for k, v in c["infeasible_by_stage"].items()) or "none")
               + ". Gains: " + ", ".join(f"{k} {v}" for k, v in c["gains_methods"].items()) + ".", ""]
@@ -403,9 +407,18 @@ def report_text(result, summary, front_rows, knee, utopia, seed_table, best_seed
     for label in ("candidates", "seed frames"):
         best = [(by[(label, s)]["best_lap_s"], s) for s in ("SY", "NSY", "HS") if by[(label, s)]["n"]]
         if best:
-            order = " < ".join(s for _, s in sorted(best))
-            lines.append(f"- {label}: best lap by shape {order} — the paper's \"SY fastest\" "
-                         f"{'holds' if sorted(best)[0][1] == 'SY' else 'does not hold'} here.")
+            best.sort()
+            order = " < ".join(f"{s} {t:.3f} s" for t, s in best)
+            if best[-1][0] - best[0][0] < LAP_RESOLUTION_S:
+                verdict = (f"cannot be told apart: the shapes' best laps lie within {LAP_RESOLUTION_S:g} s, the timing "
+                           "resolution (gate passes are detected on the 100 Hz position tick)")
+            elif best[0][1] == "SY" and best[1][0] - best[0][0] >= LAP_RESOLUTION_S:
+                verdict = "holds here"
+            elif best[0][1] == "SY":
+                verdict = "holds only within the timing resolution here"
+            else:
+                verdict = "does not hold here"
+            lines.append(f"- {label}: best lap by shape {order} — the paper's \"SY fastest\" {verdict}.")
         if label in corr:
             w = corr[label]["wheelbase"]
             lines.append(f"- {label}: Spearman ρ(mean wheelbase, lap time) = {_fmt(w, 3)}, ρ(all-up mass, lap time) = "

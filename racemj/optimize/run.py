@@ -45,8 +45,9 @@ class OptimizeResult:
     front: list = field(default_factory=list)        # feasible, non-dominated records
     seeds: list = field(default_factory=list)        # the 15 seed frames' records
     pilot: str = ""
-    computed: int = 0
-    cached: int = 0
+    computed: int = 0      # design candidates evaluated in this run (not read from the store)
+    cached: int = 0        # design candidates read from the store
+    seeds_computed: int = 0
     wall_s: float = 0.0
 
 
@@ -164,7 +165,10 @@ def run_optimization(problem: Problem, out: str | Path, *, seed: int = 0, jobs: 
         rec = {k: v for k, v in rec.items()}
         store.put(rec)
         records[rec["key"]] = rec
-        result.computed += 1
+        if rec.get("kind") == "seed":
+            result.seeds_computed += 1
+        else:
+            result.computed += 1
         bar.update(1)
 
     try:
@@ -198,7 +202,7 @@ def run_optimization(problem: Problem, out: str | Path, *, seed: int = 0, jobs: 
         backend_.close()
         bar.close()
     result.records = [records[k] for k in order]
-    result.cached = len(records) - result.computed
+    result.cached = len(result.records) - result.computed
     feas = [r for r in result.records if r["feasible"]]
     if feas:
         F = np.array([objective_values(r, problem.objectives, problem.lap_time_mode) for r in feas])
