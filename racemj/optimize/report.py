@@ -6,7 +6,7 @@ Everything is written through :mod:`racemj.io` (atomic). Files in ``OUT``::
     evaluations.csv                every candidate of the run (feasible or not, with its reason)
     seeds.csv                      the 15 seed frames under the same objectives
     front/<name>.yaml              each front member as an airframe YAML (racemj fly / inspect / render)
-    gains/<name>.yaml              the gains it was flown with (racemj fly ... --gains gains/<name>.yaml)
+    gains/<name>.yaml              the gains it was flown with (racemj fly front/<name>.yaml TRACK --gains gains/<name>.yaml)
     figures/objectives.png         2-D projections of the objectives (all feasible, front, seeds, picks)
     figures/parallel.png           parallel coordinates of the front's variables (normalised to the bounds)
     result.json                    front names, knee, utopia pick, best seed, counts and timings
@@ -99,8 +99,7 @@ def front_file_text(rec: dict, out_rel: str) -> str:
     m = rec["metrics"]
     head = [f"{name}: a Pareto-front design from `racemj optimize` (candidate {rec['key']}).",
             "Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.",
-            f"Flown with its own gains: racemj fly {out_rel}/front/{name}.yaml --gains {out_rel}/gains/{name}.yaml "
-            "--track TRACK",
+            f"Flown with its own gains: racemj fly {out_rel}/front/{name}.yaml TRACK --gains {out_rel}/gains/{name}.yaml",
             "(without --gains, racemj designs full gains for it on first use, which fly a little differently).",
             "Objectives when optimised: " + ", ".join(f"{k} {_fmt(v)}" for k, v in m.items())]
     body = yaml.safe_dump(rec["vehicle"], sort_keys=False, default_flow_style=None, width=110)
@@ -179,6 +178,8 @@ def plot_parallel(result, path: Path) -> Path:
         for v in free:
             if v.kind == "choice":
                 ys.append(v.choices.index(vals[v.key]) / max(len(v.choices) - 1, 1))
+            elif v.key == "alpha_deg" and vals["shape"] == "SY":
+                ys.append(math.nan)  # SY does not use the angle variable (90/90): a gap in its line
             else:
                 lo, hi = v.bounds
                 ys.append((float(vals[v.key]) - lo) / (hi - lo) if hi > lo else 0.5)
@@ -371,7 +372,7 @@ def report_text(result, summary, front_rows, knee, utopia, seed_table, best_seed
                   f"{tot['mean']:.2f} s over {tot['n']} (gains {c['gains']['median']:.2f} s, flights "
                   f"{c['flight']['median']:.2f} s, checks {c['constraints']['median']:.2f} s median).", ""]
     lines += [f"## Pareto front ({len(result.front)} designs)", "",
-              "Every member is an airframe file in `front/` (`racemj fly front/NAME.yaml --gains gains/NAME.yaml`); "
+              "Every member is an airframe file in `front/` (`racemj fly front/NAME.yaml TRACK --gains gains/NAME.yaml`); "
               "the table is also `front.csv`. Knee: the member farthest below the plane through the front's anchor "
               "points; utopia pick: closest to the utopia point in objective space normalised over the front "
               "(Castiblanco Quintero et al. 2026).", ""]

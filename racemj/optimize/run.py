@@ -231,8 +231,9 @@ def knee_and_utopia(F: np.ndarray) -> tuple[int, int]:
     Objectives are normalised over the front to [0, 1] (ideal 0, nadir 1). Utopia pick: the member
     closest (Euclidean) to the utopia point 0 — the rule of Castiblanco Quintero et al. (2026). Knee: the
     member farthest below the hyperplane through the front's k anchor points (each objective's best) (Das 1999; Deb & Gupta 2011),
-    i.e. the one whose trade-off bulges most; when the extremes are degenerate (fewer than k distinct),
-    the plane Σ f = 1 is used.
+    i.e. the one whose trade-off bulges most; when the anchors are degenerate (fewer than k distinct) or
+    span a plane that does not face the utopia point (a normal with a component ≤ 0), the plane Σ f = 1 is used
+    (the knee is then the member with the smallest sum of normalised objectives).
     """
     n, k = F.shape
     if n == 1:
@@ -247,7 +248,7 @@ def knee_and_utopia(F: np.ndarray) -> tuple[int, int]:
     if len(set(ext.tolist())) == k and k > 1:
         try:
             w = np.linalg.solve(P, np.ones(k))  # plane w·z = 1 through the extremes
-            if np.all(np.isfinite(w)) and np.linalg.norm(w) > 0:
+            if np.all(np.isfinite(w)) and np.all(w > 0):  # a plane facing the utopia point
                 normal, offset = w / np.linalg.norm(w), 1.0 / np.linalg.norm(w)
         except np.linalg.LinAlgError:
             pass
