@@ -170,3 +170,124 @@ def attitude_error_rates(q: np.ndarray, roll_ref: float, pitch_ref: float, yaw_r
     out[0] = p
     out[1] = qr
     out[2] = r
+
+
+# --- geometric (quaternion) attitude control: the trajectory tracker's path, valid at any tilt -------------------
+
+@numba.njit(cache=True)
+def quat_multiply(a: np.ndarray, b: np.ndarray, out: np.ndarray) -> None:
+    """Hamilton product ``out = a ⊗ b`` of quaternions ``[w, x, y, z]`` (``out`` may not alias ``a`` or ``b``)."""
+    out[0] = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3]
+    out[1] = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2]
+    out[2] = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1]
+    out[3] = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]
+
+
+@numba.njit(cache=True)
+def body_z_W(q: np.ndarray) -> tuple[float, float, float]:
+    """The body z axis (thrust direction) in W of ``q = [w, x, y, z]`` (normalised here): third column of ``R_WB``."""
+    n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]
+    w = q[0]
+    x = q[1]
+    y = q[2]
+    z = q[3]
+    return 2.0 * (x * z + w * y) / n2, 2.0 * (y * z - w * x) / n2, (w * w - x * x - y * y + z * z) / n2
+
+
+@numba.njit(cache=True)
+def tilt_corrected_attitude(q_ref: np.ndarray, zx: float, zy: float, zz: float, out: np.ndarray) -> None:
+    """``q_des = q_c ⊗ q_ref``: the reference attitude turned by the smallest rotation ``q_c`` (about an axis in W)
+    that carries its body z axis onto the unit vector ``z_des = (zx, zy, zz)`` (W).
+
+    The heading stays the reference's wherever the reference is (no Euler angles, no yaw singularity at 90° of
+    tilt): with a reference of ``(q_ref, f_ref)`` and a feedback-corrected thrust direction ``z_des`` this is the
+    attitude the tracker asks for. ``z_des`` opposite to ``z_ref`` (a 180° correction) turns about body x.
+    """
+    ax, ay, az = body_z_W(q_ref)
+    c = ax * zx + ay * zy + az * zz  # cos of the correction angle
+    # q_c = [1 + c, a × z] normalised (half-angle form of the rotation from a to z)
+    cx = ay * zz - az * zy
+    cy = az * zx - ax * zz
+    cz = ax * zy - ay * zx
+    w = 1.0 + c
+    n = math.sqrt(w * w + cx * cx + cy * cy + cz * cz)
+    if n < 1e-9:  # 180°: any axis normal to a; use the reference's body x in W
+        n2 = q_ref[0] ** 2 + q_ref[1] ** 2 + q_ref[2] ** 2 + q_ref[3] ** 2
+        c0 = 0.0
+        c1 = (q_ref[0] ** 2 + q_ref[1] ** 2 - q_ref[2] ** 2 - q_ref[3] ** 2) / n2
+        c2 = 2.0 * (q_ref[1] * q_ref[2] + q_ref[0] * q_ref[3]) / n2
+        c3 = 2.0 * (q_ref[1] * q_ref[3] - q_ref[0] * q_ref[2]) / n2
+    else:
+        c0 = w / n
+        c1 = cx / n
+        c2 = cy / n
+        c3 = cz / n
+    b = q_ref
+    out[0] = c0 * b[0] - c1 * b[1] - c2 * b[2] - c3 * b[3]
+    out[1] = c0 * b[1] + c1 * b[0] + c2 * b[3] - c3 * b[2]
+    out[2] = c0 * b[2] - c1 * b[3] + c2 * b[0] + c3 * b[1]
+    out[3] = c0 * b[3] + c1 * b[2] - c2 * b[1] + c3 * b[0]
+    m = math.sqrt(out[0] ** 2 + out[1] ** 2 + out[2] ** 2 + out[3] ** 2)
+    for i in range(4):
+        out[i] /= m
+
+
+@numba.njit(cache=True)
+def reduced_attitude_error(q: np.ndarray, q_des: np.ndarray) -> tuple[float, float, float, float]:
+    """Tilt-prioritised attitude error of ``q`` to ``q_des`` (both ``q_WB``), in the body frame B.
+
+    With ``q_e = q⁻¹ ⊗ q_des = [w, x, y, z]`` split as ``q_e = q_tilt ⊗ q_yaw`` (Brescianini & D'Andrea 2018):
+    ``q_tilt`` turns the body z axis onto the desired one about an axis normal to it, ``q_yaw`` then turns
+    about z. Returns ``(e_x, e_y, e_z, tilt)``: the tilt rotation vector's x, y components (rad, its angle times its
+    axis), the yaw error about z (rad, in (−π, π]) and the tilt error angle (rad, in [0, π]).
+    """
+    # q⁻¹ ⊗ q_des with q⁻¹ = conj(q)/|q|²
+    n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]
+    a0 = q[0] / n2
+    a1 = -q[1] / n2
+    a2 = -q[2] / n2
+    a3 = -q[3] / n2
+    b = q_des
+    w = a0 * b[0] - a1 * b[1] - a2 * b[2] - a3 * b[3]
+    x = a0 * b[1] + a1 * b[0] + a2 * b[3] - a3 * b[2]
+    y = a0 * b[2] - a1 * b[3] + a2 * b[0] + a3 * b[1]
+    z = a0 * b[3] + a1 * b[2] - a2 * b[1] + a3 * b[0]
+    r = math.sqrt(w * w + z * z)
+    if r < 1e-9:  # the desired z is opposite to the present one: tilt about x by π, yaw undefined (0)
+        return math.pi, 0.0, 0.0, math.pi
+    # q_tilt = [r, (w x − y z)/r, (w y + x z)/r, 0], q_yaw = [w, 0, 0, z]/r
+    tw = r
+    tx = (w * x - y * z) / r
+    ty = (w * y + x * z) / r
+    s = math.sqrt(tx * tx + ty * ty)
+    tilt = 2.0 * math.atan2(s, tw)
+    ex = 0.0
+    ey = 0.0
+    if s > 1e-12:
+        ex = tilt * tx / s
+        ey = tilt * ty / s
+    ez = 2.0 * math.atan2(z, w)
+    if ez > math.pi:
+        ez -= 2.0 * math.pi
+    elif ez <= -math.pi:
+        ez += 2.0 * math.pi
+    return ex, ey, ez, tilt
+
+
+@numba.njit(cache=True)
+def rotate_into_body(q: np.ndarray, q_des: np.ndarray, vx: float, vy: float, vz: float) -> tuple[float, float, float]:
+    """A vector given in the desired body frame (``q_des``) seen in the present body frame (``q``):
+    ``R(q)ᵀ R(q_des) v`` — the reference's body rates fed forward in the axes the rate loop measures."""
+    # rotate by q_des into W, then by q⁻¹ into B (v' = q v q*)
+    wx, wy, wz = _rotate(q_des[0], q_des[1], q_des[2], q_des[3], vx, vy, vz)
+    return _rotate(q[0], -q[1], -q[2], -q[3], wx, wy, wz)
+
+
+@numba.njit(cache=True)
+def _rotate(w: float, x: float, y: float, z: float, vx: float, vy: float, vz: float) -> tuple[float, float, float]:
+    n2 = w * w + x * x + y * y + z * z
+    # v + 2 u × (u × v + w v) / n2 for q = [w, u]
+    tx = y * vz - z * vy + w * vx
+    ty = z * vx - x * vz + w * vy
+    tz = x * vy - y * vx + w * vz
+    return (vx + 2.0 * (y * tz - z * ty) / n2, vy + 2.0 * (z * tx - x * tz) / n2, vz + 2.0 * (x * ty - y * tx) / n2)

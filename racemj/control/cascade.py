@@ -27,9 +27,18 @@ from numba import njit
 
 from ..physics.steady import max_steady_speed, throttle_for_thrust
 from .allocation import mix
-from .attitude import attitude_error_rates, thrust_vector_to_attitude
-from .gains import ALT, ATT_ROLL, POS_X, POS_Y, RATE_PITCH, RATE_ROLL, RATE_YAW
-from .pid import pid_step
+from ..conventions import GRAVITY
+from .attitude import (
+    attitude_error_rates,
+    body_z_W,
+    quat_to_rpy,
+    reduced_attitude_error,
+    rotate_into_body,
+    thrust_vector_to_attitude,
+    tilt_corrected_attitude,
+)
+from .gains import ALT, ATT_PITCH, ATT_ROLL, ATT_YAW, POS_X, POS_Y, RATE_PITCH, RATE_ROLL, RATE_YAW
+from .pid import KP as PID_KP, OUT_MAX as PID_OUT_MAX, OUT_MIN as PID_OUT_MIN, pid_step
 
 # command modes (racemj.sim.state.Mode; plain ints so numba folds them)
 MODE_THROTTLE, MODE_RATE, MODE_ATTITUDE, MODE_VELOCITY, MODE_POSITION, MODE_PILOT = range(6)
@@ -107,6 +116,7 @@ def cascade_tick(k: int, p, s, cmd, mode: int, qpos, qvel, gains, pid, mixer) ->
         for j in range(4):
             s.throttle[j] = min(max(cmd[j], 0.0), 1.0)
         return
+    tracking = mode == MODE_PILOT and p.pilot_kind == PILOT_TRACKING
     if mode >= MODE_VELOCITY:
         if mode != MODE_PILOT:  # the outer references of the velocity and position modes
             s.z_ref = cmd[2]
@@ -114,7 +124,6 @@ def cascade_tick(k: int, p, s, cmd, mode: int, qpos, qvel, gains, pid, mixer) ->
             if mode == MODE_VELOCITY:
                 s.vel_cmd[0] = cmd[0]
                 s.vel_cmd[1] = cmd[1]
-        tracking = mode == MODE_PILOT and p.pilot_kind == PILOT_TRACKING
         if k % p.n_pos == 0:
             dt_pos = p.n_pos * dt
             if tracking:
@@ -134,22 +143,26 @@ def cascade_tick(k: int, p, s, cmd, mode: int, qpos, qvel, gains, pid, mixer) ->
         if k % p.n_alt == 0 and not tracking:
             s.acc_des[2] = pid_step(gains[ALT], pid[ALT], s.z_ref, qpos[2], p.n_alt * dt)
     if k % p.n_att == 0:
-        if mode >= MODE_VELOCITY:
-            roll_ref, pitch_ref, f = thrust_vector_to_attitude(s.acc_des, s.att_ref[2], p.max_tilt)
-            s.att_ref[0] = roll_ref
-            s.att_ref[1] = pitch_ref
-            s.wrench[0] = p.mass * f
-        elif mode == MODE_ATTITUDE:
-            s.att_ref[0] = cmd[0]
-            s.att_ref[1] = cmd[1]
-            s.att_ref[2] = cmd[2]
-            s.wrench[0] = cmd[3]
-        if mode >= MODE_ATTITUDE:
-            attitude_error_rates(qpos[3:7], s.att_ref[0], s.att_ref[1], s.att_ref[2],
-                                 gains[ATT_ROLL:ATT_ROLL + 3], pid[ATT_ROLL:ATT_ROLL + 3], p.n_att * dt, s.rate_ref)
-            if mode == MODE_PILOT and p.pilot_kind == PILOT_TRACKING:  # the planned body rates, fed forward
-                for i in range(3):
-                    s.rate_ref[i] += s.rate_ff[i]
+        if tracking:
+            geometric_attitude_tick(p, s, qpos, gains)
+        else:
+            if mode >= MODE_VELOCITY:
+                heading = s.att_ref[2]
+                if p.tilt_present_heading == 1:  # the nose may lag its reference: tilt about where it points
+                    heading = quat_to_rpy(qpos[3:7])[2]
+                roll_ref, pitch_ref, f = thrust_vector_to_attitude(s.acc_des, heading, p.max_tilt)
+                s.att_ref[0] = roll_ref
+                s.att_ref[1] = pitch_ref
+                s.wrench[0] = p.mass * f
+            elif mode == MODE_ATTITUDE:
+                s.att_ref[0] = cmd[0]
+                s.att_ref[1] = cmd[1]
+                s.att_ref[2] = cmd[2]
+                s.wrench[0] = cmd[3]
+            if mode >= MODE_ATTITUDE:
+                attitude_error_rates(qpos[3:7], s.att_ref[0], s.att_ref[1], s.att_ref[2],
+                                     gains[ATT_ROLL:ATT_ROLL + 3], pid[ATT_ROLL:ATT_ROLL + 3], p.n_att * dt,
+                                     s.rate_ref)
     if k % p.n_rate == 0:
         if mode == MODE_RATE:
             s.rate_ref[0] = cmd[0]
@@ -160,6 +173,58 @@ def cascade_tick(k: int, p, s, cmd, mode: int, qpos, qvel, gains, pid, mixer) ->
         s.wrench[1] = pid_step(gains[RATE_ROLL], pid[RATE_ROLL], s.rate_ref[0], qvel[3], dt_rate)
         s.wrench[2] = pid_step(gains[RATE_PITCH], pid[RATE_PITCH], s.rate_ref[1], qvel[4], dt_rate)
         s.wrench[3] = pid_step(gains[RATE_YAW], pid[RATE_YAW], s.rate_ref[2], qvel[5], dt_rate)
+        if tracking:  # the planned torques, fed forward past the rate loop
+            for i in range(3):
+                s.wrench[1 + i] += s.torque_ff[i]
         t_min, t_max = thrust_limits(p, s, qvel)
         s.saturated = 1.0 if mix(s.wrench, mixer, t_min, t_max, s.thrust_cmd) else 0.0
         thrusts_to_throttles(p, s, qvel)
+
+
+@njit(cache=True)
+def _clip(x: float, lo: float, hi: float) -> float:
+    return min(max(x, lo), hi)
+
+
+@njit(cache=True)
+def geometric_attitude_tick(p, s, qpos, gains) -> None:
+    """The trajectory tracker's attitude loop (quaternions, valid at any tilt): writes ``s.rate_ref``,
+    ``s.wrench[0]`` and, for the trace, ``s.att_ref`` (ZYX angles of the desired attitude).
+
+    * thrust direction ``z_des = (a_des + g e_z)/|a_des + g e_z|`` (the tracker's feed-forward and feedback);
+      no tilt limit: the plan's tilt is what is flown (the tracker slows its clock when it falls behind);
+    * desired attitude ``q_des``: the planned attitude ``s.q_ref`` turned by the smallest rotation onto ``z_des``
+      (:func:`racemj.control.attitude.tilt_corrected_attitude`; the heading is the plan's);
+    * error: tilt first, yaw second (:func:`racemj.control.attitude.reduced_attitude_error`), to body rates with the
+      attitude loops' P gains (rad/s per rad: the bandwidth the attitude design gave) and their output limits,
+      plus the planned body rates ``s.rate_ff`` in the present body axes;
+    * collective ``m f·z_B`` with ``f = s.f_thrust`` (the planned rotor commands plus the feedback), at least 0:
+      the thrust the body can give along the direction it points now.
+    """
+    fx = s.acc_des[0]
+    fy = s.acc_des[1]
+    fz = s.acc_des[2] + GRAVITY
+    n = math.sqrt(fx * fx + fy * fy + fz * fz)
+    q = qpos[3:7]
+    if n > 1e-3 * GRAVITY:
+        zx = fx / n
+        zy = fy / n
+        zz = fz / n
+    else:  # free fall asked for: keep the planned thrust direction
+        zx, zy, zz = body_z_W(s.q_ref)
+    q_des = s.q_des
+    tilt_corrected_attitude(s.q_ref, zx, zy, zz, q_des)
+    ex, ey, ez, _ = reduced_attitude_error(q, q_des)
+    g_r = gains[ATT_ROLL]
+    g_p = gains[ATT_PITCH]
+    g_y = gains[ATT_YAW]
+    fbx, fby, fbz = rotate_into_body(q, q_des, s.rate_ff[0], s.rate_ff[1], s.rate_ff[2])
+    s.rate_ref[0] = _clip(g_r[PID_KP] * ex, g_r[PID_OUT_MIN], g_r[PID_OUT_MAX]) + fbx
+    s.rate_ref[1] = _clip(g_p[PID_KP] * ey, g_p[PID_OUT_MIN], g_p[PID_OUT_MAX]) + fby
+    s.rate_ref[2] = _clip(g_y[PID_KP] * ez, g_y[PID_OUT_MIN], g_y[PID_OUT_MAX]) + fbz
+    bx, by, bz = body_z_W(q)
+    s.wrench[0] = p.mass * max(s.f_thrust[0] * bx + s.f_thrust[1] * by + s.f_thrust[2] * bz, 0.0)
+    roll, pitch, yaw = quat_to_rpy(q_des)
+    s.att_ref[0] = roll
+    s.att_ref[1] = pitch
+    s.att_ref[2] = yaw

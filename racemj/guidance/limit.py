@@ -23,6 +23,9 @@
   hold ``m g / (4 cosθ)`` each.
 * **velocity gain**: the attitude loop's bandwidth (its P gain, rad/s per rad, with a rate loop much faster)
   over :data:`VELOCITY_BANDWIDTH_RATIO`, so the velocity loop stays well inside the attitude loop.
+* **braking lead**: the velocity loop lags its command by ``1/velocity_gain``, so the pilot brakes that much flight
+  time earlier (``brake_lead``): without it the drone reached the tight turns of ``cross``, ``h`` and ``i`` at about
+  twice the turn-entry speed (NSY230: 12.9 m/s for 5.0), swung 4 m wide and met the next gate's pole.
 * **yaw rate**: Betaflight's default full-stick rate (670 °/s, :data:`racemj.planning.model.BETAFLIGHT_MAX_RATE`).
 
 The racing line (:func:`racing_targets`): the pilot aims not at a gate's centre but inside its opening,
@@ -143,11 +146,13 @@ def limit_pilot(vehicle, gains, *, soc: float = LIMIT_SOC, margin: float = LIMIT
 
     d = derive_limits(vehicle, gains, soc=soc, margin=margin)
     top = min(d.top_speed_drag, d.top_speed_thrust)
+    velocity_gain = d.attitude_bandwidth / VELOCITY_BANDWIDTH_RATIO
     return PilotParams(switch_radius=0.25, top_speed=top, accel=d.accel, brake_decel=margin * d.accel,
                        lateral_accel_limit=d.accel, turn_excursion=TURN_EXCURSION,
                        min_turn_speed=min(MIN_TURN_SPEED, top), yaw_rate_limit=BETAFLIGHT_MAX_RATE,
-                       velocity_gain=d.attitude_bandwidth / VELOCITY_BANDWIDTH_RATIO, brake_drag=0.0,
-                       racing_line=1.0, gate_clearance=GATE_CLEARANCE)
+                       velocity_gain=velocity_gain, brake_drag=0.0, racing_line=1.0,
+                       gate_clearance=GATE_CLEARANCE, brake_lead=1.0 / velocity_gain,
+                       tilt_present_heading=1.0)
 
 
 def _leg_directions(track, points: np.ndarray) -> np.ndarray:

@@ -23,8 +23,9 @@ DEFAULT_PILOT_FILE = Path(__file__).resolve().parent / "default_pilot.yaml"
 
 # Slots of PilotParams.as_array(), in field order.
 (P_SWITCH_RADIUS, P_TOP_SPEED, P_ACCEL, P_BRAKE_DECEL, P_LATERAL_ACCEL_LIMIT, P_TURN_EXCURSION,
- P_MIN_TURN_SPEED, P_YAW_RATE_LIMIT, P_VELOCITY_GAIN, P_BRAKE_DRAG, P_RACING_LINE, P_GATE_CLEARANCE) = range(12)
-P_SIZE = 12
+ P_MIN_TURN_SPEED, P_YAW_RATE_LIMIT, P_VELOCITY_GAIN, P_BRAKE_DRAG, P_RACING_LINE, P_GATE_CLEARANCE,
+ P_BRAKE_LEAD, P_TILT_PRESENT_HEADING) = range(14)
+P_SIZE = 14
 
 
 @dataclass(frozen=True)
@@ -52,6 +53,13 @@ class PilotParams:
             0: straight at the gate centres (the paper).
         gate_clearance: with ``racing_line``, the clearance kept between the drone's edge and a pole
             (or bar) when aiming inside an opening, m.
+        brake_lead: how much earlier the pilot brakes than the braking profile says, s of flight at the present
+            speed command: the profile is evaluated ``brake_lead · v_cmd`` closer to the turn, so a drone whose
+            velocity loop lags its command by that time still reaches the turn-entry speed at the turn
+            (0: the paper's pilot).
+        tilt_present_heading: 1: the cascade turns the desired acceleration into roll and pitch about the drone's
+            present heading, so a nose that lags its reference (the yaw axis is the slowest) does not turn the thrust
+            away from where the pilot wants to go; 0: about the commanded heading (the paper's cascade).
     """
 
     switch_radius: float
@@ -66,6 +74,8 @@ class PilotParams:
     brake_drag: float = 0.0
     racing_line: float = 0.0
     gate_clearance: float = 0.25
+    brake_lead: float = 0.0
+    tilt_present_heading: float = 0.0
 
     def __post_init__(self) -> None:
         validate_pilot({f.name: getattr(self, f.name) for f in fields(self)}, None)
@@ -89,10 +99,12 @@ _YAML_KEYS = {
     "brake_drag_per_m": ("brake_drag", 1.0),
     "racing_line": ("racing_line", 1.0),
     "gate_clearance_m": ("gate_clearance", 1.0),
+    "brake_lead_s": ("brake_lead", 1.0),
+    "tilt_present_heading": ("tilt_present_heading", 1.0),
 }
-_NONNEG_FIELDS = ("brake_drag", "racing_line", "gate_clearance")
+_NONNEG_FIELDS = ("brake_drag", "racing_line", "gate_clearance", "brake_lead", "tilt_present_heading")
 """Fields that may be 0 (every other one must be > 0)."""
-_OPTIONAL_KEYS = ("brake_drag_per_m", "racing_line", "gate_clearance_m")
+_OPTIONAL_KEYS = ("brake_drag_per_m", "racing_line", "gate_clearance_m", "brake_lead_s", "tilt_present_heading")
 """Keys a pilot file may leave out even in the shipped default file (their dataclass defaults: the paper's pilot)."""
 _KEY_OF_FIELD = {f: k for k, (f, _) in _YAML_KEYS.items()}
 
@@ -115,6 +127,8 @@ def validate_pilot(values: dict[str, float], source: Any) -> None:
             raise err(field, "a finite number > 0")
     if values.get("racing_line", 0.0) not in (0.0, 1.0):
         raise err("racing_line", "0 (straight at the gate centres) or 1 (racing line)")
+    if values.get("tilt_present_heading", 0.0) not in (0.0, 1.0):
+        raise err("tilt_present_heading", "0 (tilt about the commanded heading) or 1 (about the present heading)")
     if values["min_turn_speed"] > values["top_speed"]:
         raise err("min_turn_speed", f"at most top_speed_m_s = {values['top_speed']}")
 

@@ -44,6 +44,7 @@ from .laws import (
 from .params import (
     P_ACCEL,
     P_BRAKE_DECEL,
+    P_BRAKE_LEAD,
     P_BRAKE_DRAG,
     P_SWITCH_RADIUS,
     P_TOP_SPEED,
@@ -174,13 +175,14 @@ def pilot_step(px: float, py: float, pz: float, prev_px: float, prev_py: float, 
         out[OUT_PSI_REF] = slew_angle(out[OUT_PSI_REF], heading_to(px, py, tx, ty),
                                       params[P_YAW_RATE_LIMIT], dt)
 
-    # the turn starts where eq 8 switches, switch_radius before the waypoint: brake for that point
+    # the turn starts where eq 8 switches, switch_radius before the waypoint: brake for that point (brake_lead
+    # seconds of flight earlier, for the velocity loop's lag)
+    d_brake = dist - params[P_SWITCH_RADIUS] - params[P_BRAKE_LEAD] * out[OUT_SPEED]
     if params[P_BRAKE_DRAG] > 0.0:
-        v_profile = speed_command_drag(dist - params[P_SWITCH_RADIUS], v_entry, params[P_TOP_SPEED],
-                                       params[P_BRAKE_DECEL], params[P_BRAKE_DRAG])
+        v_profile = speed_command_drag(d_brake, v_entry, params[P_TOP_SPEED], params[P_BRAKE_DECEL],
+                                       params[P_BRAKE_DRAG])
     else:
-        v_profile = speed_command(dist - params[P_SWITCH_RADIUS], v_entry, params[P_TOP_SPEED],
-                                  params[P_BRAKE_DECEL])
+        v_profile = speed_command(d_brake, v_entry, params[P_TOP_SPEED], params[P_BRAKE_DECEL])
     speed = min(v_profile, out[OUT_SPEED] + params[P_ACCEL] * dt)
     out[OUT_SPEED] = speed
     if dist > 0.0:

@@ -2,26 +2,28 @@
 
 The plan (:func:`racemj.planning.plan.plan_lap`, cached) is made for the flown airframe with its
 thrust limit cut to :data:`THRUST_MARGIN` (the flown vehicle sags, and its drag and inflow differ a
-little from the planner's), then sampled densely (:func:`dense_reference`: the planner's own
+little from the planner's), a gate margin that keeps the drone's radius, the pole's and
+:data:`TRACKING_ALLOWANCE` from every edge of an opening, and no node below :data:`MIN_PLAN_ALTITUDE`
+(:func:`pilot_planner_settings`); then it is sampled densely (:func:`dense_reference`: the planner's own
 dynamics integrated between its nodes with the held commands) into a float matrix, columns ``REF_*``.
 
-At each position tick the compiled tracker (:func:`track_reference`) samples the reference at its
-own clock τ and commands::
+At each attitude tick (500 Hz: the plan turns at up to 670 °/s) the compiled tracker (:func:`track_reference`)
+samples the reference at its own clock τ and commands::
 
-    a_des = r² (f_ref − g e_z) + K_p (p_ref − p) + K_v (r v_ref − v)      (x, y: the x–y design's kp, kd;
-    ψ_ref = ψ_ref(τ),  ω_ff = r ω_ref(τ)                                    z: the altitude design's)
+    a_des = r² (f_ref − g e_z) + K_p (p_ref − p) + K_v (r v_ref − v)        (K_p = ω², K_v = 2ζω, ω: tracking_bandwidth)
+    q_ref = q_ref(τ),  ω_ff = r ω_ref(τ),  τ_ff = r² τ_cmd(τ),  f_thrust = a_des + g e_z + r² (f_cmd − f_ref)
 
-where ``f_ref`` is the planned specific thrust vector (collective thrust / m along the planned body
-z, which already carries the planned drag), so the cascade's collective ``m |a_des + g e_z|`` and
-tilt feed the planned thrust forward, and ``ω_ff`` (the planned body rates, from the trajectory's
-jerk as differential flatness gives them) is added to the attitude loop's rate output. The clock
-runs at ``r ≤ 1`` of real time: ``r = 1`` while the error ``|p_ref − p|`` stays below
+where ``f_ref`` is the planned specific thrust vector (which already carries the planned drag), ``q_ref`` the
+planned attitude, ``ω_ref`` the planned body rates, ``τ_cmd`` and ``f_cmd`` the torques and thrust of the planned
+rotor *commands* (the rotors lag their commands in the plan as in the simulator). The cascade's geometric
+attitude path (:func:`racemj.control.cascade.geometric_attitude_tick`) turns ``q_ref`` onto the thrust direction of
+``a_des + g e_z``, tilt first and yaw second, adds ``ω_ff`` to the attitude loop's rates and ``τ_ff`` to the rate
+loop's torques, and sets the collective ``m f_thrust·z_B``: no Euler angles and no tilt limit, so a plan past 90°
+of tilt is flown as planned (the Euler map this replaces capped the tilt at 85° and tipped over at 0.21 s).
+
+The clock runs at ``r ≤ 1`` of real time: ``r = 1`` while the error ``|p_ref − p|`` stays below
 ``ref_slow_err``, falling linearly to ``ref_min_rate`` at ``ref_slow_err + ref_slow_span``; a slowed
 reference asks ``r`` times the speed and ``r²`` times the acceleration.
-
-The run's tilt limit (the gains' ``max_tilt``, the one tilt limit) is raised for the optimal pilot to
-the plan's largest tilt plus :data:`TILT_HEADROOM` (at most :data:`TILT_CAP`), since the planner
-flies the full rigid body with no tilt bound; it is stated in the summary.
 """
 
 from __future__ import annotations
@@ -37,25 +39,33 @@ from .laws import wrap_angle
 from .params import PilotParams
 
 (REF_T, REF_PX, REF_PY, REF_PZ, REF_VX, REF_VY, REF_VZ, REF_FX, REF_FY, REF_FZ, REF_AX, REF_AY, REF_AZ, REF_YAW,
- REF_WX, REF_WY, REF_WZ) = range(17)
-REF_COLS = 17
-"""Columns of a reference matrix: time (s), p_W (m), v_W (m/s), specific thrust f_W (m/s²), acceleration a_W
-(m/s²), yaw (rad), body rates ω_B (rad/s)."""
+ REF_WX, REF_WY, REF_WZ, REF_QW, REF_QX, REF_QY, REF_QZ, REF_TAUX, REF_TAUY, REF_TAUZ, REF_FCX, REF_FCY,
+ REF_FCZ) = range(27)
+REF_COLS = 27
+"""Columns of a reference matrix: time (s), p_W (m), v_W (m/s), specific thrust f_W (m/s², of the rotors' thrust
+states), acceleration a_W (m/s²), yaw (rad), body rates ω_B (rad/s), attitude q_WB ([w, x, y, z], sign-continuous),
+the commanded body torques τ_B (N·m, of the planned rotor commands through the allocation) and the commanded
+specific thrust f_cmd,W (m/s², the planned rotor commands' sum / m along the planned body z): the rotors lag their
+commands in the plan as in the simulator, so the commands are what is fed forward."""
 
 THRUST_MARGIN = 0.9
 """Share of the planner's full-throttle thrust the optimal pilot's reference is planned with, –."""
 SAMPLE_DT = 0.005
 """Spacing of the dense reference samples, s (half the position tick)."""
-TILT_HEADROOM = math.radians(10.0)
-"""Tilt-limit headroom over the plan's largest tilt, rad."""
-TILT_CAP = math.radians(85.0)
-"""Largest tilt limit the optimal pilot's run is given, rad (thrust_vector_to_attitude works below 90°)."""
 SLOW_ERR = 0.3
 """Tracking error at which the reference clock starts to slow, m."""
 SLOW_SPAN = 0.7
 """Further error at which the clock reaches its slowest rate, m."""
 MIN_RATE = 0.3
 """Slowest reference clock rate, –."""
+TRACKING_BANDWIDTH_RATIO = 3.0
+"""Attitude-loop bandwidth over the tracker's position bandwidth, – (the nested-loop separation of spec §4)."""
+TRACKING_DAMPING = 0.9
+"""Damping ratio of the tracker's position-error dynamics, –."""
+MIN_PLAN_ALTITUDE = 0.5
+"""Lowest height the optimal pilot's plan may fly at its nodes, m (the frame's floor contact ends a run)."""
+TRACKING_ALLOWANCE = 0.15
+"""Tracking error the plan's gate margin leaves room for beyond the drone's and the pole's radii, m."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -66,7 +76,7 @@ class TrackingPilot:
         name: ``"optimal"``.
         reference: the dense reference, (M, REF_COLS).
         params: the waypoint pilot whose switching counts gate passes and misses (the paper's).
-        gains: the run's gains (the tilt limit raised for the plan, see the module docstring).
+        gains: the run's gains (the tracking path has no tilt limit: the plan's tilt is flown).
         kp, kv, kp_z, kv_z: tracking gains, 1/s² and 1/s.
         slow_err, slow_span, min_rate: the reference clock's slow-down.
         info: the plan's numbers for the summary (planned lap, solve time, cache, margin).
@@ -93,8 +103,8 @@ def _rot(q: np.ndarray) -> np.ndarray:
                      [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
 
 
-def _row(model, t: float, x: np.ndarray) -> np.ndarray:
-    """One reference row from a planner state x (17,) at time t."""
+def _row(model, t: float, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """One reference row from a planner state x (17,) and the rotor thrust commands u (4,) held at time t."""
     R = _rot(x[6:10])
     thrust = float(np.sum(x[13:17]))
     f_W = R[:, 2] * thrust / model.mass
@@ -102,7 +112,10 @@ def _row(model, t: float, x: np.ndarray) -> np.ndarray:
     drag_B = -0.5 * model.rho * np.asarray(model.cda_B) * np.linalg.norm(v_B) * v_B
     a_W = f_W + R @ drag_B / model.mass - np.array([0.0, 0.0, GRAVITY])
     yaw = math.atan2(R[1, 0], R[0, 0])
-    return np.concatenate([[t], x[0:3], x[3:6], f_W, a_W, [yaw], x[10:13]])
+    wrench = np.asarray(model.allocation) @ np.asarray(u, dtype=float)
+    f_cmd_W = R[:, 2] * wrench[0] / model.mass
+    q = np.asarray(x[6:10], dtype=float) / np.linalg.norm(x[6:10])
+    return np.concatenate([[t], x[0:3], x[3:6], f_W, a_W, [yaw], x[10:13], q, wrench[1:4], f_cmd_W])
 
 
 def dense_reference(model, traj, dt: float = SAMPLE_DT) -> np.ndarray:
@@ -119,11 +132,15 @@ def dense_reference(model, traj, dt: float = SAMPLE_DT) -> np.ndarray:
         h = h_total / n
         x = X[k].copy()
         for i in range(n):
-            rows.append(_row(model, float(traj.t[k] + i * h), x))
+            rows.append(_row(model, float(traj.t[k] + i * h), x, traj.thrust_cmd[k]))
             x = np.asarray(step(x, traj.thrust_cmd[k], h)).ravel()
-    rows.append(_row(model, float(traj.t[-1]), X[-1]))
+    rows.append(_row(model, float(traj.t[-1]), X[-1], traj.thrust_cmd[-1]))
     ref = np.array(rows)
     ref[:, REF_YAW] = np.unwrap(ref[:, REF_YAW])
+    q = ref[:, REF_QW:REF_QZ + 1]
+    for i in range(1, len(q)):  # q and −q are one attitude: keep neighbours in one hemisphere for interpolation
+        if np.dot(q[i], q[i - 1]) < 0.0:
+            q[i] = -q[i]
     return np.ascontiguousarray(ref)
 
 
@@ -140,28 +157,49 @@ def margin_model(model, margin: float = THRUST_MARGIN):
                    source=f"{model.source}; thrust x {margin:g} (optimal pilot's margin)")
 
 
+def pilot_planner_settings(vehicle, track):
+    """Planner settings of the optimal pilot: the gate margin keeps the drone's radius, the largest pole radius and
+    :data:`TRACKING_ALLOWANCE` from each edge of an opening (the default 0.25 m lets the plan graze a pole), and the
+    path stays above :data:`MIN_PLAN_ALTITUDE`."""
+    from ..planning.solve import PlannerSettings
+    from ..sim.models import compile_model
+    from ..sim.simulator import drone_radius, read_geometry
+
+    pole = max((g.pole_radius for g in track.gates), default=0.0)
+    r = drone_radius(read_geometry(compile_model(vehicle)), vehicle)
+    return PlannerSettings(gate_margin=round(r + pole + TRACKING_ALLOWANCE, 3), min_altitude=MIN_PLAN_ALTITUDE)
+
+
 def optimal_pilot(vehicle, gains, track, *, margin: float = THRUST_MARGIN, settings=None,
                   cache_folder=None) -> TrackingPilot:
-    """The optimal pilot of ``vehicle`` on ``track`` (``track.laps`` laps): plan (or read the cache), sample,
-    and set the tracking gains from the gains' x–y and altitude designs (their kp and kd)."""
+    """The optimal pilot of ``vehicle`` on ``track`` (``track.laps`` laps): plan (or read the cache) with
+    :func:`pilot_planner_settings` (unless ``settings``), sample, and set the tracking gains from the attitude
+    loops' bandwidth (:func:`tracking_bandwidth`)."""
     from ..planning.model import quad_model_from_vehicle
     from ..planning.plan import plan_lap
     from .params import default_pilot
 
     model = margin_model(quad_model_from_vehicle(vehicle), margin)
+    settings = settings or pilot_planner_settings(vehicle, track)
     plan = plan_lap(model, track, laps=track.laps, settings=settings, cache_folder=cache_folder)
     ref = dense_reference(model, plan.trajectory)
-    tilt = min(max(gains.max_tilt, reference_tilt(ref) + TILT_HEADROOM), TILT_CAP)
-    run_gains = replace(gains, max_tilt=tilt)
     info = {"optimal_lap_s": float(plan.summary["lap_time_s"]),
             "optimal_lap_times_s": [float(x) for x in plan.summary["lap_times_s"]],
             "optimal_total_s": float(plan.summary["total_time_s"]),
             "plan_solve_time_s": float(plan.summary.get("solve_time_s", math.nan)),
             "plan_from_cache": bool(plan.from_cache), "plan_thrust_margin": float(margin),
             "plan_max_speed_m_s": float(plan.summary.get("max_speed_m_s", math.nan)),
-            "plan_max_tilt_deg": math.degrees(reference_tilt(ref)), "run_max_tilt_deg": math.degrees(tilt)}
-    return TrackingPilot(name="optimal", reference=ref, params=default_pilot(), gains=run_gains,
-                         kp=gains.pos_x.kp, kv=gains.pos_x.kd, kp_z=gains.alt.kp, kv_z=gains.alt.kd, info=info)
+            "plan_max_tilt_deg": math.degrees(reference_tilt(ref)), "plan_gate_margin_m": float(settings.gate_margin)}
+    omega = tracking_bandwidth(gains)
+    kp, kv = omega * omega, 2.0 * TRACKING_DAMPING * omega
+    return TrackingPilot(name="optimal", reference=ref, params=default_pilot(), gains=gains,
+                         kp=kp, kv=kv, kp_z=kp, kv_z=kv, info=info)
+
+
+def tracking_bandwidth(gains) -> float:
+    """Natural frequency of the tracker's position-error dynamics, rad/s: the attitude loops' bandwidth (their P
+    gain, rad/s per rad, the rate loop being much faster) over :data:`TRACKING_BANDWIDTH_RATIO`."""
+    return float(min(gains.att_roll.kp, gains.att_pitch.kp)) / TRACKING_BANDWIDTH_RATIO
 
 
 @njit(cache=True)
@@ -213,6 +251,21 @@ def track_reference(p, s, m, qpos, qvel, ref, dt: float, x_com: float, y_com: fl
     s.yaw_ref = wrap_angle(yaw)
     for i in range(3):
         s.rate_ff[i] = ff * rate * (ref[row, REF_WX + i] + w * (ref[nxt, REF_WX + i] - ref[row, REF_WX + i]))
+        s.torque_ff[i] = ff * r2 * (ref[row, REF_TAUX + i] + w * (ref[nxt, REF_TAUX + i] - ref[row, REF_TAUX + i]))
+    # the planned attitude (normalised linear interpolation; rows are sign-continuous)
+    qn = 0.0
+    for i in range(4):
+        s.q_ref[i] = ref[row, REF_QW + i] + w * (ref[nxt, REF_QW + i] - ref[row, REF_QW + i])
+        qn += s.q_ref[i] * s.q_ref[i]
+    qn = math.sqrt(qn)
+    for i in range(4):
+        s.q_ref[i] /= qn
+    # the collective's specific thrust: a_des + g, with the planned rotor commands' lead over their thrust states
+    for i in range(3):
+        lead = ref[row, REF_FCX + i] + w * (ref[nxt, REF_FCX + i] - ref[row, REF_FCX + i]) \
+            - (ref[row, REF_FX + i] + w * (ref[nxt, REF_FX + i] - ref[row, REF_FX + i]))
+        s.f_thrust[i] = s.acc_des[i] + ff * r2 * lead
+    s.f_thrust[2] += GRAVITY
     s.ref_rate = rate
     s.track_err = err
     s.ref_time = tau + rate * dt

@@ -36,6 +36,8 @@ class PlannerSettings:
         max_iter: IPOPT iteration limit per stage.
         tol: IPOPT tolerance.
         regularisation: weight of the normalised body-rate and thrust-lag terms added to the time cost, s.
+        min_altitude: lowest height of the path at every node, m (``-inf``: none; a fast plan dives towards the
+            floor on long legs, which the simulator ends as a crash).
     """
 
     nodes: int = 16
@@ -45,6 +47,7 @@ class PlannerSettings:
     max_iter: int = 1500
     tol: float = 1e-6
     regularisation: float = 1e-3
+    min_altitude: float = -math.inf
 
     def __post_init__(self) -> None:
         if isinstance(self.nodes, bool) or not isinstance(self.nodes, (int, np.integer)) or self.nodes < 2:
@@ -53,7 +56,10 @@ class PlannerSettings:
             raise RacemjError(f"substeps = {self.substeps!r}: an integer >= 1")
 
     def as_dict(self) -> dict:
-        return asdict(self)
+        d = asdict(self)
+        if not math.isfinite(d["min_altitude"]):  # no floor: the key (and the cache entries) of before
+            del d["min_altitude"]
+        return d
 
 
 # --- stage (a): point mass --------------------------------------------------------------------
@@ -61,7 +67,7 @@ class PlannerSettings:
 def solve_point_mass_route(start_W, targets: list[Target], *, accel_max: float, drag_per_mass: float = 0.0,
                            gravity: float = GRAVITY, nodes: int = 16, start_velocity_W=(0.0, 0.0, 0.0),
                            end_at_rest: bool = False, thrust_limit=None, mass: float = 1.0,
-                           max_iter: int = 1500, tol: float = 1e-8) -> ShootingSolution:
+                           max_iter: int = 1500, tol: float = 1e-8, min_altitude: float = -math.inf) -> ShootingSolution:
     """Time-optimal point mass through ``targets`` with ``|a| ≤ accel_max`` (m/s²) beside gravity.
 
     Args:
@@ -75,6 +81,7 @@ def solve_point_mass_route(start_W, targets: list[Target], *, accel_max: float, 
         end_at_rest: also fix the final velocity to zero.
         thrust_limit: optional per-rotor limit ``T(V_a)`` (N) of the airspeed along the thrust axis
             (:meth:`QuadModel.thrust_limit`); then also ``m |a| / 4 ≤ T(v·a/|a|)`` with ``mass`` (kg).
+        min_altitude: lower bound on z at every node, m.
     """
     step = dyn.point_mass_step(drag_per_mass=drag_per_mass, gravity=gravity)
     import casadi as ca
@@ -88,7 +95,9 @@ def solve_point_mass_route(start_W, targets: list[Target], *, accel_max: float, 
     path = ca.Function("cone", [xs, us], [ca.vertcat(*h)])
     x0 = np.concatenate([np.asarray(start_W, float), np.asarray(start_velocity_W, float)])
     inf = np.full(dyn.NX_PM, np.inf)
-    prob = ShootingProblem(step=step, nx=dyn.NX_PM, nu=dyn.NU_PM, x0=x0, x_lb=-inf, x_ub=inf,
+    x_lb = -inf.copy()
+    x_lb[2] = min_altitude
+    prob = ShootingProblem(step=step, nx=dyn.NX_PM, nu=dyn.NU_PM, x0=x0, x_lb=x_lb, x_ub=inf,
                            u_lb=np.full(3, -accel_max), u_ub=np.full(3, accel_max), targets=targets, nodes=nodes,
                            path=path, h_lb=np.full(len(h), -np.inf), h_ub=np.array(h_ub),
                            x_final=([3, 4, 5], [0.0, 0.0, 0.0]) if end_at_rest else None)
@@ -126,6 +135,7 @@ def solve_full_route(model, start_W, start_yaw: float, targets: list[Target], wa
     t_hover = model.hover_thrusts()
     x0 = np.concatenate([start_W, np.zeros(3), _yaw_quat(start_yaw), np.zeros(3), t_hover])
     x_lb = np.concatenate([np.full(10, -np.inf), -model.rate_max_B, np.full(4, model.thrust_min)])
+    x_lb[2] = settings.min_altitude
     x_ub = np.concatenate([np.full(10, np.inf), model.rate_max_B, np.full(4, model.thrust_max)])
     Xs, Us = ca.SX.sym("X", dyn.NX_RB, K + 1), ca.SX.sym("U", dyn.NU_RB, K)
     w_n = ca.DM(1.0 / model.rate_max_B)
@@ -212,7 +222,8 @@ def plan_stages(model, track, laps: int, settings: PlannerSettings) -> tuple[lis
     start = np.array(track.start_position_W, float)
     drag = model.rho * float(model.cda_B[0]) / (2.0 * model.mass)
     pm = solve_point_mass_route(start, targets, accel_max=4.0 * model.thrust_max / model.mass, drag_per_mass=drag,
-                                thrust_limit=model.thrust_limit, mass=model.mass, nodes=settings.nodes, max_iter=settings.max_iter)
+                                thrust_limit=model.thrust_limit, mass=model.mass, nodes=settings.nodes, max_iter=settings.max_iter,
+                                min_altitude=settings.min_altitude)
     full = solve_full_route(model, start, float(track.start_yaw), targets, pm, settings=settings)
     if not full.success:
         raise RacemjError(f"{model.name} on {track.name}: the full-model solve did not converge "

@@ -145,9 +145,15 @@ def aero_forces(p, s, qpos, qvel, xfrc) -> None:
 def pilot_tick(k, p, s, m, qpos, qvel, pilot, track) -> None:
     """The FPV pilot at its rate: target sequencing, splits, and the outer references ``s.vel_cmd``,
     ``s.z_ref``, ``s.yaw_ref`` for the cascade."""
+    pilot_p, out, ref = pilot
+    tracking = p.pilot_kind == PILOT_TRACKING
+    ref_speed = 0.0
+    if tracking and k % p.n_att == 0:  # the reference is sampled at the attitude loop's rate (it turns fast)
+        x_com, y_com = com_xy(p, qpos)
+        ref_speed = track_reference(p, s, m, qpos, qvel, ref, p.n_att * p.dt, x_com, y_com)
+        out[OUT_SPEED] = ref_speed
     if k % p.n_pos != 0:
         return
-    pilot_p, out, ref = pilot
     waypoints, gates, v_turn, _, passes, _, stacked = track
     x = qpos[0]
     y = qpos[1]
@@ -165,9 +171,8 @@ def pilot_tick(k, p, s, m, qpos, qvel, pilot, track) -> None:
     s.prev_pos[0] = x
     s.prev_pos[1] = y
     s.prev_pos[2] = z
-    if p.pilot_kind == PILOT_TRACKING:  # the waypoint logic above only counts passes; the reference flies
-        x_com, y_com = com_xy(p, qpos)
-        out[OUT_SPEED] = track_reference(p, s, m, qpos, qvel, ref, p.n_pos * p.dt, x_com, y_com)
+    if tracking:  # the waypoint logic above only counts passes; the reference flies
+        out[OUT_SPEED] = ref_speed  # (n_pos is a multiple of n_att: the tracker ran at this step)
         s.z_ref = z
         return
     s.vel_cmd[0] = out[OUT_VX]

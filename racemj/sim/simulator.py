@@ -83,6 +83,12 @@ def read_geometry(model: mujoco.MjModel) -> Geometry:
                     spin=spin, rotor_inertia=rotor_inertia)
 
 
+def drone_radius(geometry: Geometry, vehicle: Vehicle) -> float:
+    """Radius of the drone for pole and gate-bar strikes, m: the farthest rotor hub from the frame origin (top
+    view) plus the propeller's radius."""
+    return float(np.max(np.linalg.norm(geometry.rotor_B[:, :2], axis=1)) + 0.5 * vehicle.airframe.prop.diameter)
+
+
 class Simulator:
     """One vehicle in MuJoCo with its compiled propulsion, controller and (optionally) pilot.
 
@@ -181,6 +187,7 @@ class Simulator:
         p["n_rate"], p["n_att"], p["n_pos"], p["n_alt"] = n_rate, n_att, n_pos, n_alt
         p["max_tilt"] = self.gains.max_tilt
         p["velocity_gain"] = self.pilot.velocity_gain
+        p["tilt_present_heading"] = int(self.pilot.tilt_present_heading > 0.5)
         p["timeout_steps"] = np.inf
         p["check_exit"] = 1
         lim = self.limits
@@ -188,8 +195,7 @@ class Simulator:
         p["rate_crash"] = lim.rate
         p["ground_z"] = lim.ground_z
         p["speed_limit"] = lim.speed
-        p["drone_radius"] = float(np.max(np.linalg.norm(self.geometry.rotor_B[:, :2], axis=1))
-                                  + 0.5 * self.vehicle.airframe.prop.diameter)
+        p["drone_radius"] = drone_radius(self.geometry, self.vehicle)
         t = self.tracker
         if t is not None:
             p["pilot_kind"] = 1

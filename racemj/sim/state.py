@@ -132,6 +132,8 @@ PARAMS = _r(
     ("n_alt", (), "steps", "physics steps per altitude-loop tick", "i8"),
     ("max_tilt", (), "rad", "tilt limit of the acceleration → attitude map (CascadeGains.max_tilt)"),
     ("velocity_gain", (), "1/s", "velocity-tracking gain of the velocity and pilot modes"),
+    ("tilt_present_heading", (), "–", "1: acceleration → roll/pitch about the present heading; 0: the commanded one",
+     "i8"),
     # run
     ("trace_every", (), "steps", "physics steps per trace row (0: no trace)", "i8"),
     ("timeout_steps", (), "steps", "steps after which a run ends with TIMEOUT (inf: never)"),
@@ -191,6 +193,10 @@ STATE = _r(
     ("ref_row", (), "–", "trajectory tracker: reference row at or before ref_time", "i8"),
     ("rate_ff", V3, "rad/s", "trajectory tracker: feed-forward body rates added to the attitude loop's output"),
     ("track_err", (), "m", "trajectory tracker: position error |p_ref − p| at the last tick"),
+    ("q_ref", (4,), "–", "trajectory tracker: planned attitude q_WB [w, x, y, z] at the reference clock"),
+    ("q_des", (4,), "–", "trajectory tracker: desired attitude q_WB of the last attitude tick (plan, tilt-corrected)"),
+    ("torque_ff", V3, "N·m", "trajectory tracker: planned body torques fed forward to the mixer (clock-scaled)"),
+    ("f_thrust", V3, "m/s²", "trajectory tracker: specific thrust vector the collective is set from (W)"),
     # trace interval accumulators (emptied at each trace row)
     ("acc_n", (), "steps", "steps accumulated since the last trace row"),
     ("acc_current", M4, "A·step", "Σ step-mean motor currents"),
