@@ -345,9 +345,13 @@ def build_report(sweep_dir: str | Path) -> Path:
     from ..tracks import load_track, plot_track
 
     sweep = Path(sweep_dir)
-    rows = read_table(sweep)
-    if not rows:
+    all_rows = read_table(sweep)
+    if not all_rows:
         raise RacemjError(f"{sweep}: the sweep table is empty")
+    # the Tables 12–14 analogues are the paper pilot's (or, without it, the first pilot's); the pilots compared below
+    pilots = [r.get("pilot") or "paper" for r in all_rows]
+    first_pilot = "paper" if "paper" in pilots else pilots[0]
+    rows = [r for r, p in zip(all_rows, pilots) if p == first_pilot]
     prim = _primary_rows(rows)
     frames, tracks = _airframe_order(prim), _track_order(prim)
     cell = {(r["airframe"], r["track"]): r for r in prim}
@@ -474,8 +478,12 @@ def build_report(sweep_dir: str | Path) -> Path:
                    title=f"{t}: {best['airframe']} {best['lap_time_s']:.2f} s")
         md.append(f"![{t}](topview_{t}.png)")
 
-    md += ["", "## The paper's claims, with our numbers", ""]
+    md += ["", f"## The paper's claims, with our numbers ({first_pilot} pilot)", ""]
     md += _claims(cell, frames, tracks, per_frame, traces, track_obj)
+    from .pilots_report import pilot_sections
+
+    all_tracks = tracks + [t for t in _track_order(all_rows) if t not in tracks]
+    md += pilot_sections(sweep, all_rows, frames, all_tracks)
     md += ["", "Per-run results: `results.csv` / `results.parquet`; per-run summaries and traces: `runs/<run_id>/`.", ""]
     path = sweep / "report.md"
     _write_text(path, "\n".join(md))

@@ -64,7 +64,7 @@ TRACKING_DAMPING = 0.9
 """Damping ratio of the tracker's position-error dynamics, –."""
 MIN_PLAN_ALTITUDE = 0.5
 """Lowest height the optimal pilot's plan may fly at its nodes, m (the frame's floor contact ends a run)."""
-TRACKING_ALLOWANCE = 0.15
+TRACKING_ALLOWANCE = 0.2
 """Tracking error the plan's gate margin leaves room for beyond the drone's and the pole's radii, m."""
 
 

@@ -34,7 +34,7 @@ import math
 
 from numba import njit
 
-from ..control.attitude import quat_to_rpy
+from ..control.attitude import body_z_W, quat_to_rpy
 from ..control.cascade import MODE_PILOT, PILOT_TRACKING, cascade_tick, com_xy
 from ..control.pid import pid_reset
 from ..guidance.pilot import EVENT_GATE, EVENT_MISS, EVENT_REACHED, OUT_EVENT, OUT_PSI_REF, OUT_SPEED, OUT_VX, \
@@ -191,6 +191,14 @@ def _tilt_cos(qpos) -> float:
 
 
 @njit(cache=True)
+def _plan_tilt_cos(qpos, q_ref) -> float:
+    """cos of the angle between the body z axis and the planned attitude's body z axis."""
+    bx, by, bz = body_z_W(qpos[3:7])
+    rx, ry, rz = body_z_W(q_ref)
+    return bx * rx + by * ry + bz * rz
+
+
+@njit(cache=True)
 def _record_metrics(p, s, m, qpos, qvel, legs, mode) -> None:
     dt = p.dt
     m.charge += s.ibatt * dt
@@ -338,7 +346,10 @@ def _check_exit(p, s, qpos, qvel, poles, mode, bars) -> int:
                             bars[i, 5]) < bars[i, 6] + p.drone_radius:
             return _CRASH_GATE
     if _tilt_cos(qpos) < math.cos(p.tilt_crash):
-        return _CRASH_TILT
+        # the tracker flies planned flips (a split-S is flown inverted): it is lost only when as far from the
+        # plan's thrust direction as a waypoint pilot is from the vertical
+        if mode != MODE_PILOT or p.pilot_kind != PILOT_TRACKING or _plan_tilt_cos(qpos, s.q_ref) < math.cos(p.tilt_crash):
+            return _CRASH_TILT
     if qvel[3] ** 2 + qvel[4] ** 2 + qvel[5] ** 2 > p.rate_crash ** 2:
         return _CRASH_RATE
     if s.soc <= 0.0 or s.cutoff_time >= p.cutoff_hold:

@@ -1,0 +1,331 @@
+"""The pilot comparison of a sweep (issue 13, item 5): each airframe at its own limit.
+
+:func:`pilot_sections` turns a sweep with several pilots (``racemj sweep --pilot paper,limit,optimal``) into
+Markdown sections, CSV tables and figures:
+
+* laps per airframe × track × pilot (seeds aggregated: mean ± standard deviation and n), with the optimal pilot's
+  plan (``optimal_lap_s``) as the reference lap, and the optimal pilot's tracking error;
+* the spread between frames under each pilot, and a ranking of shapes and wheelbases at the limit;
+* per-leg deltas of the slowest to the fastest frame at the limit, each with its physical reason read from the two
+  traces: thrust-limited (time at full throttle or in the ESC current limit), rate-limited (body rate near the
+  Betaflight full-stick rate) or a saturated mixer;
+* lap time against thrust-to-weight and roll inertia (``lap_vs_tw_inertia.png``) and one heatmap per pilot.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+PILOT_ORDER = ("optimal", "limit", "paper")
+FULL_THROTTLE = 0.98
+"""Throttle at or above which a motor counts as at full throttle, –."""
+RATE_NEAR_LIMIT = 0.9
+"""Share of the Betaflight full-stick rate (670 °/s) from which a leg counts as rate-limited, –."""
+REASON_SHARE = 0.2
+"""Share of a leg's time at full throttle / in the ESC limit / with the mixer saturated that names the reason, –."""
+
+
+def _stats(vals: list[float]) -> tuple[float, float, int]:
+    v = [x for x in vals if x is not None and math.isfinite(x)]
+    if not v:
+        return math.nan, math.nan, 0
+    return float(np.mean(v)), float(np.std(v)) if len(v) > 1 else 0.0, len(v)
+
+
+def _cell_text(mean: float, std: float, n: int, n_runs: int) -> str:
+    if n == 0:
+        return "—"
+    txt = f"{mean:.2f}"
+    if n_runs > 1:
+        txt += f" ± {std:.2f} ({n}/{n_runs})"
+    return txt
+
+
+def group_runs(rows: list[dict]) -> dict:
+    """``{(airframe, track, pilot): [rows over seeds]}`` (first laps and gain set only)."""
+    laps0 = min((r["laps"] for r in rows if r.get("laps")), default=1)
+    gains0 = rows[0]["gains"] if rows else ""
+    out: dict = {}
+    for r in rows:
+        if r.get("laps", laps0) != laps0 or (r.get("gains") or "") != (gains0 or ""):
+            continue
+        out.setdefault((r["airframe"], r["track"], r.get("pilot") or "paper"), []).append(r)
+    return out
+
+
+def _airframe_limits(frames: list[str]) -> dict:
+    """Thrust-to-weight at the sagged voltage and roll/yaw inertia of each seed airframe (for the figure)."""
+    from ..guidance.limit import derive_limits
+    from ..sim.models import compile_model, gains_for
+    from ..sim.simulator import read_geometry
+    from ..vehicle import load_vehicle
+
+    out = {}
+    for a in frames:
+        try:
+            v = load_vehicle(a)
+            d = derive_limits(v, gains_for(v))
+            g = read_geometry(compile_model(v))
+            out[a] = {"tw": d.thrust_to_weight, "ixx": float(g.inertia_B[0, 0]), "izz": float(g.inertia_B[2, 2]),
+                      "i_limit": float(v.propulsion.esc.current_limit)}
+        except Exception:  # a user airframe that cannot be loaded by name: left out of the figure
+            continue
+    return out
+
+
+def _leg_reasons(tr: dict, passes: list[float], i_limit: float) -> list[dict]:
+    """Per leg (between consecutive passes): share of time at full throttle, in the ESC limit, with the mixer
+    saturated, and the largest body rate (rad/s)."""
+    t = tr["t"]
+    thr = np.max(np.column_stack([tr[f"throttle{j + 1}"] for j in range(4)]), axis=1)
+    cur = np.max(np.column_stack([tr[f"current_peak{j + 1}"] for j in range(4)]), axis=1)
+    rate = np.sqrt(tr["p"] ** 2 + tr["q"] ** 2 + tr["r"] ** 2)
+    out = []
+    for k in range(len(passes) - 1):
+        sel = (t > passes[k]) & (t <= passes[k + 1])
+        if not np.any(sel):
+            out.append({"full": 0.0, "esc": 0.0, "sat": 0.0, "rate": 0.0})
+            continue
+        out.append({"full": float(np.mean(thr[sel] >= FULL_THROTTLE)), "esc": float(np.mean(cur[sel] >= 0.99 * i_limit)),
+                    "sat": float(np.mean(tr["saturated"][sel] > 0.5)), "rate": float(np.max(rate[sel]))})
+    return out
+
+
+def _reason(slow: dict, fast: dict) -> str:
+    from ..planning.model import BETAFLIGHT_MAX_RATE
+
+    parts = []
+    if max(slow["full"], slow["esc"]) >= REASON_SHARE:
+        parts.append(f"thrust-limited ({100 * slow['full']:.0f} % at full throttle, {100 * slow['esc']:.0f} % in the "
+                     f"ESC limit vs {100 * fast['full']:.0f} % / {100 * fast['esc']:.0f} %)")
+    if slow["rate"] >= RATE_NEAR_LIMIT * BETAFLIGHT_MAX_RATE:
+        parts.append(f"rate-limited (max {math.degrees(slow['rate']):.0f} °/s vs {math.degrees(fast['rate']):.0f} °/s)")
+    if slow["sat"] >= REASON_SHARE:
+        parts.append(f"saturated mixer ({100 * slow['sat']:.0f} % vs {100 * fast['sat']:.0f} %)")
+    return "; ".join(parts) or (f"neither at a limit (full throttle {100 * slow['full']:.0f} %, max rate "
+                                f"{math.degrees(slow['rate']):.0f} °/s): the racing line / turn speeds differ")
+
+
+def _fig_lap_vs_limits(per_pilot_means: dict, lim: dict, path: Path) -> None:
+    import matplotlib.pyplot as plt
+
+    from .report import SHAPE_ORDER, _save
+
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    markers = {"optimal": "o", "limit": "s", "paper": "^"}
+    for pilot, means in per_pilot_means.items():
+        for shape in SHAPE_ORDER:
+            pts = [(lim[a]["tw"], lim[a]["ixx"], m) for a, (m, sh) in means.items() if sh == shape and a in lim
+                   and math.isfinite(m)]
+            if not pts:
+                continue
+            tw, ixx, lap = zip(*pts)
+            kw = dict(marker=markers.get(pilot, "x"), ls="", label=f"{pilot} {shape}")
+            axes[0].plot(tw, lap, **kw)
+            axes[1].plot(np.array(ixx) * 1e3, lap, **kw)
+    axes[0].set(xlabel="thrust-to-weight at the sagged full-throttle voltage, –", ylabel="mean lap, s",
+                title="Lap time against thrust-to-weight")
+    axes[1].set(xlabel="roll inertia Ixx, 10⁻³ kg·m²", ylabel="mean lap, s", title="Lap time against inertia")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[1].legend(fontsize=7, ncol=2)
+    _save(fig, path)
+    plt.close(fig)
+
+
+def pilot_sections(sweep: Path, rows: list[dict], frames: list[str], tracks: list[str]) -> list[str]:
+    """Markdown lines of the pilot comparison (empty if the sweep flew one pilot only); writes its tables and figures."""
+    from .report import _claims, _f, _fig_heatmap, _md_table, _ok, _spearman, _summary, _trace, _write_csv
+
+    groups = group_runs(rows)
+    pilots = [p for p in PILOT_ORDER if any(k[2] == p for k in groups)]
+    pilots += sorted({k[2] for k in groups} - set(pilots))
+    if len(pilots) < 2:
+        return []
+    seeds = max(len(v) for v in groups.values())
+    md = ["", "## Each airframe at its own limit: paper, limit and optimal pilots", "",
+          "The **optimal** pilot tracks a time-optimal plan of the airframe (`racemj.guidance.tracking`, planned at "
+          "90 % thrust with a gate margin of the drone's radius + pole + 0.2 m); its reference lap is the plan's lap "
+          "(`optimal_lap_s`). The **limit** pilot is the paper's nose-at-target pilot with every limit derived from "
+          "the airframe (`racemj.guidance.limit`). The **paper** pilot is the paper's (Tables 12–14 above). "
+          + (f"Each cell: mean ± standard deviation over the completed seeds (completed/flown)." if seeds > 1 else
+             "One run per cell (seed 0).")]
+    long_rows = []
+    stats = {}
+    for (a, t, p), rs in groups.items():
+        done = [r for r in rs if _ok(r)]
+        lap = _stats([r["lap_time_s"] for r in done])
+        opt = _stats([r["optimal_lap_s"] for r in rs])
+        rms = _stats([r["tracking_rms_m"] for r in done])
+        mx = _stats([r["tracking_max_m"] for r in done])
+        cur = _stats([r["mean_current_a"] for r in done])
+        stats[(a, t, p)] = {"lap": lap, "opt": opt, "n_runs": len(rs), "status": rs[0]["status"], "rms": rms,
+                            "max": mx, "cur": cur, "rows": rs}
+        long_rows.append([a, t, p, len(rs), lap[2], _f(lap[0], ".3f"), _f(lap[1], ".3f"), _f(opt[0], ".3f"),
+                          _f(rms[0], ".3f"), _f(mx[0], ".3f"), _f(cur[0], ".1f"),
+                          ";".join(sorted({r["status"] for r in rs}))])
+    _write_csv(sweep / "tables" / "pilot_laps.csv",
+               ["airframe", "track", "pilot", "runs", "completed", "lap_mean_s", "lap_std_s", "optimal_lap_s",
+                "tracking_rms_m", "tracking_max_m", "mean_current_a", "statuses"], long_rows)
+
+    # laps per pilot (frames × tracks), the optimal plan's lap beside the optimal pilot's
+    for p in pilots:
+        table = []
+        for a in frames:
+            row = [a]
+            for t in tracks:
+                s = stats.get((a, t, p))
+                if s is None:
+                    row.append("—")
+                    continue
+                txt = _cell_text(*s["lap"], s["n_runs"]) if s["lap"][2] else s["status"]
+                if p == "optimal":
+                    txt += f" [{_f(s['opt'][0])}]"
+                row.append(txt)
+            table.append(row)
+        md += ["", f"### Laps, s — {p} pilot" + (" [plan's lap]" if p == "optimal" else ""), "",
+               _md_table(["airframe", *tracks], table)]
+        _write_csv(sweep / "tables" / f"laps_{p}.csv", ["airframe", *tracks], table)
+        cell = {(a, t): {**s["rows"][0], "lap_time_s": s["lap"][0] if s["lap"][2] else None,
+                         "status": s["rows"][0]["status"] if not s["lap"][2] else "completed"}
+                for (a, t, pp), s in stats.items() if pp == p}
+        _fig_heatmap(cell, frames, tracks, sweep / f"lap_time_heatmap_{p}.png", f"{p} pilot")
+        md += ["", f"![{p} heatmap](lap_time_heatmap_{p}.png)"]
+
+    # tracking error and current of the optimal pilot
+    if "optimal" in pilots:
+        t_rows = []
+        for t in tracks:
+            ss = [stats[(a, t, "optimal")] for a in frames if (a, t, "optimal") in stats]
+            done = [s for s in ss if s["lap"][2]]
+            ratio = [s["lap"][0] / s["opt"][0] for s in done if math.isfinite(s["opt"][0])]
+            t_rows.append([t, f"{len(done)}/{len(ss)}", _f(min(ratio), ".3f") if ratio else "—",
+                           _f(max(ratio), ".3f") if ratio else "—",
+                           _f(max((s["rms"][0] for s in done), default=math.nan), ".3f"),
+                           _f(max((s["max"][0] for s in done), default=math.nan), ".3f"),
+                           _f(np.mean([s["cur"][0] for s in done]) if done else math.nan, ".1f")])
+        md += ["", "### Optimal pilot: flown lap over the plan's lap, tracking error, current", "",
+               _md_table(["track", "completed", "lap/plan min", "lap/plan max", "worst RMS error m",
+                          "worst max error m", "mean current A"], t_rows)]
+        _write_csv(sweep / "tables" / "optimal_tracking.csv", ["track", "completed", "ratio_min", "ratio_max",
+                                                               "rms_max_m", "err_max_m", "mean_current_a"], t_rows)
+
+    # spread between frames under each pilot
+    sp_rows = []
+    for t in tracks:
+        row = [t]
+        for p in pilots:
+            laps = {a: stats[(a, t, p)]["lap"][0] for a in frames if (a, t, p) in stats and stats[(a, t, p)]["lap"][2]}
+            if len(laps) < 2:
+                row.append("—")
+                continue
+            best, worst = min(laps, key=laps.get), max(laps, key=laps.get)
+            row.append(f"{laps[worst] - laps[best]:.2f} s ({100 * (laps[worst] / laps[best] - 1):.1f} %): "
+                       f"{best} {laps[best]:.2f} → {worst} {laps[worst]:.2f} (n={len(laps)})")
+        sp_rows.append(row)
+    md += ["", "### Spread between frames (slowest − fastest completed frame)", "",
+           _md_table(["track", *pilots], sp_rows)]
+    _write_csv(sweep / "tables" / "pilot_spread.csv", ["track", *pilots], sp_rows)
+
+    # ranking of shapes and wheelbases at the limit (tracks every frame completed under that pilot)
+    shape_of = {r["airframe"]: (r["shape"], r["wheelbase_front_mm"]) for r in rows}
+    means_by_pilot = {}
+    for p in [q for q in ("optimal", "limit") if q in pilots]:
+        common = [t for t in tracks if all((a, t, p) in stats and stats[(a, t, p)]["lap"][2] for a in frames)]
+        means = {a: (float(np.mean([stats[(a, t, p)]["lap"][0] for t in common])) if common else math.nan,
+                     shape_of[a][0]) for a in frames}
+        means_by_pilot[p] = means
+        ranked = sorted(frames, key=lambda a: means[a][0])
+        md += ["", f"### Ranking at the limit — {p} pilot (mean lap over {', '.join(common) or 'no common track'})",
+               "", _md_table(["rank", "airframe", "shape", "wheelbase mm", "mean lap s"],
+                             [[i + 1, a, shape_of[a][0], _f(shape_of[a][1], ".0f"), _f(means[a][0], ".3f")]
+                              for i, a in enumerate(ranked)])]
+        by_shape = {}
+        for a in frames:
+            by_shape.setdefault(shape_of[a][0], []).append(means[a][0])
+        lines = []
+        for sh, v in by_shape.items():
+            fr = [a for a in frames if shape_of[a][0] == sh]
+            rho = _spearman([shape_of[a][1] for a in fr], [means[a][0] for a in fr])
+            lines.append(f"{sh} {np.mean(v):.3f} s (ρ(wheelbase, lap) = {rho:+.2f})")
+        md += ["", "By shape: " + "; ".join(sorted(lines, key=lambda s: float(s.split()[1]))) + "."]
+
+    # per-leg deltas, slowest vs fastest frame, with the physical reason (limit and optimal pilots)
+    lim = _airframe_limits(frames)
+    leg_rows = []
+    for p in [q for q in ("limit", "optimal") if q in pilots]:
+        for t in tracks:
+            laps = {a: stats[(a, t, p)] for a in frames if (a, t, p) in stats and stats[(a, t, p)]["lap"][2]}
+            if len(laps) < 2:
+                continue
+            best = min(laps, key=lambda a: laps[a]["lap"][0])
+            worst = max(laps, key=lambda a: laps[a]["lap"][0])
+            rb = next(r for r in laps[best]["rows"] if _ok(r))
+            rw = next(r for r in laps[worst]["rows"] if _ok(r))
+            sb, sw = _summary(sweep, rb["run_id"]), _summary(sweep, rw["run_id"])
+            tb, tw_ = _trace(sweep, rb["run_id"]), _trace(sweep, rw["run_id"])
+            if tb is None or tw_ is None or best not in lim or worst not in lim:
+                continue
+            n_wp = len(sb.get("segments") or [])
+            pb, pw = sb["pass_times_s"], sw["pass_times_s"]
+            first = len(pb) - 1 - n_wp  # the last lap's legs
+            rb_l = _leg_reasons(tb, pb, lim[best]["i_limit"])
+            rw_l = _leg_reasons(tw_, pw, lim[worst]["i_limit"])
+            deltas = [(k, (pw[k + 1] - pw[k]) - (pb[k + 1] - pb[k])) for k in range(first, first + n_wp)]
+            for k, dlt in sorted(deltas, key=lambda x: -x[1])[:2]:
+                leg = f"{k % n_wp + 1}→{(k + 1) % n_wp + 1}"
+                leg_rows.append([p, t, leg, best, _f(pb[k + 1] - pb[k], ".3f"), worst, _f(pw[k + 1] - pw[k], ".3f"),
+                                 _f(dlt, "+.3f"), _reason(rw_l[k], rb_l[k])])
+    if leg_rows:
+        md += ["", "### Where the slowest frame loses to the fastest (the two largest leg deltas per track)", "",
+               f"Reasons from the slower frame's trace: *thrust-limited* — ≥ {100 * REASON_SHARE:.0f} % of the leg at "
+               f"full throttle (≥ {FULL_THROTTLE}) or in the ESC current limit; *rate-limited* — body rate ≥ "
+               f"{100 * RATE_NEAR_LIMIT:.0f} % of 670 °/s; *saturated mixer* — ≥ {100 * REASON_SHARE:.0f} % of the leg.",
+               "", _md_table(["pilot", "track", "leg", "fastest", "split s", "slowest", "split s", "delta s", "reason"],
+                             leg_rows)]
+        _write_csv(sweep / "tables" / "leg_deltas.csv", ["pilot", "track", "leg", "fastest", "split_s", "slowest",
+                                                         "split_s_slow", "delta_s", "reason"], leg_rows)
+
+    if lim and means_by_pilot:
+        _fig_lap_vs_limits(means_by_pilot, lim, sweep / "lap_vs_tw_inertia.png")
+        tw = [lim[a]["tw"] for a in frames if a in lim]
+        md += ["", "### Lap time against thrust-to-weight and inertia", "", "![lap vs T/W and inertia](lap_vs_tw_inertia.png)",
+               "", f"Thrust-to-weight spans {min(tw):.2f}–{max(tw):.2f} (the frames share motors, propellers and "
+               "battery; only the frame mass differs). "
+               + " ".join(f"{p}: ρ(T/W, lap) = {_spearman([lim[a]['tw'] for a in frames if a in lim], [m[a][0] for a in frames if a in lim]):+.2f}, "
+                          f"ρ(Ixx, lap) = {_spearman([lim[a]['ixx'] for a in frames if a in lim], [m[a][0] for a in frames if a in lim]):+.2f}."
+                          for p, m in means_by_pilot.items())]
+
+    # the paper's claims at the limit
+    from ..tracks import load_track
+
+    for p in [q for q in ("limit", "optimal") if q in pilots]:
+        cell = {(a, t): {**s["rows"][0], "lap_time_s": s["lap"][0] if s["lap"][2] else None,
+                         "status": "completed" if s["lap"][2] else s["rows"][0]["status"]}
+                for (a, t, pp), s in stats.items() if pp == p}
+        common = [t for t in tracks if all((a, t) in cell and _ok(cell[(a, t)]) for a in frames)]
+        per_frame = {}
+        for a in frames:
+            rs = [cell[(a, t)] for t in common]
+            r0 = next(r for r in rows if r["airframe"] == a)
+            per_frame[a] = {"name": a, "shape": r0["shape"], "wheelbase_mm": r0["wheelbase_front_mm"],
+                            "mass_g": r0["mass_g"], "hover_thrust_n": r0["hover_thrust_n"],
+                            "lap_time_s": float(np.mean([r["lap_time_s"] for r in rs])) if rs else None,
+                            "effort_v_max": float(np.mean([r["effort_v_max"] for r in rs])) if rs else None}
+        traces = {}
+        for a in frames:
+            r = cell.get((a, "square"))
+            if r is not None:
+                tr = _trace(sweep, r["run_id"])
+                if tr is not None:
+                    traces[a] = (tr, _summary(sweep, r["run_id"]))
+        try:
+            track_obj = load_track("square") if "square" in tracks else None
+        except Exception:
+            track_obj = None
+        md += ["", f"### The paper's four claims re-checked with the {p} pilot", ""]
+        md += _claims(cell, frames, tracks, per_frame, traces, track_obj)
+    return md
