@@ -234,21 +234,26 @@ def pilot_sections(sweep: Path, rows: list[dict], frames: list[str], tracks: lis
     shape_of = {r["airframe"]: (r["shape"], r["wheelbase_front_mm"]) for r in rows}
     means_by_pilot = {}
     for p in [q for q in ("optimal", "limit") if q in pilots]:
-        common = [t for t in tracks if all((a, t, p) in stats and stats[(a, t, p)]["lap"][2] for a in frames)]
-        means = {a: (float(np.mean([stats[(a, t, p)]["lap"][0] for t in common])) if common else math.nan,
-                     shape_of[a][0]) for a in frames}
+        flown = [a for a in frames if any((a, t, p) in stats and stats[(a, t, p)]["lap"][2] for t in tracks)]
+        common = [t for t in tracks if all((a, t, p) in stats and stats[(a, t, p)]["lap"][2] for a in flown)]
+        if not common:  # rank the frames that completed the most tracks
+            best_n = max(sum((a, t, p) in stats and stats[(a, t, p)]["lap"][2] for t in tracks) for a in flown)
+            flown = [a for a in flown if sum((a, t, p) in stats and stats[(a, t, p)]["lap"][2] for t in tracks) == best_n]
+            common = [t for t in tracks if all((a, t, p) in stats and stats[(a, t, p)]["lap"][2] for a in flown)]
+        means = {a: (float(np.mean([stats[(a, t, p)]["lap"][0] for t in common])) if common and a in flown
+                     else math.nan, shape_of[a][0]) for a in frames}
         means_by_pilot[p] = means
-        ranked = sorted(frames, key=lambda a: means[a][0])
+        ranked = sorted(flown, key=lambda a: means[a][0])
         md += ["", f"### Ranking at the limit — {p} pilot (mean lap over {', '.join(common) or 'no common track'})",
                "", _md_table(["rank", "airframe", "shape", "wheelbase mm", "mean lap s"],
                              [[i + 1, a, shape_of[a][0], _f(shape_of[a][1], ".0f"), _f(means[a][0], ".3f")]
                               for i, a in enumerate(ranked)])]
         by_shape = {}
-        for a in frames:
+        for a in flown:
             by_shape.setdefault(shape_of[a][0], []).append(means[a][0])
         lines = []
         for sh, v in by_shape.items():
-            fr = [a for a in frames if shape_of[a][0] == sh]
+            fr = [a for a in flown if shape_of[a][0] == sh]
             rho = _spearman([shape_of[a][1] for a in fr], [means[a][0] for a in fr])
             lines.append(f"{sh} {np.mean(v):.3f} s (ρ(wheelbase, lap) = {rho:+.2f})")
         md += ["", "By shape: " + "; ".join(sorted(lines, key=lambda s: float(s.split()[1]))) + "."]
