@@ -34,7 +34,7 @@ import math
 
 from numba import njit
 
-from ..control.attitude import quat_to_rpy
+from ..control.attitude import body_z_W, quat_to_rpy
 from ..control.cascade import MODE_PILOT, PILOT_TRACKING, cascade_tick, com_xy
 from ..control.pid import pid_reset
 from ..guidance.pilot import EVENT_GATE, EVENT_MISS, EVENT_REACHED, OUT_EVENT, OUT_PSI_REF, OUT_SPEED, OUT_VX, \
@@ -145,9 +145,15 @@ def aero_forces(p, s, qpos, qvel, xfrc) -> None:
 def pilot_tick(k, p, s, m, qpos, qvel, pilot, track) -> None:
     """The FPV pilot at its rate: target sequencing, splits, and the outer references ``s.vel_cmd``,
     ``s.z_ref``, ``s.yaw_ref`` for the cascade."""
+    pilot_p, out, ref = pilot
+    tracking = p.pilot_kind == PILOT_TRACKING
+    ref_speed = 0.0
+    if tracking and k % p.n_att == 0:  # the reference is sampled at the attitude loop's rate (it turns fast)
+        x_com, y_com = com_xy(p, qpos)
+        ref_speed = track_reference(p, s, m, qpos, qvel, ref, p.n_att * p.dt, x_com, y_com)
+        out[OUT_SPEED] = ref_speed
     if k % p.n_pos != 0:
         return
-    pilot_p, out, ref = pilot
     waypoints, gates, v_turn, _, passes, _, stacked = track
     x = qpos[0]
     y = qpos[1]
@@ -165,9 +171,8 @@ def pilot_tick(k, p, s, m, qpos, qvel, pilot, track) -> None:
     s.prev_pos[0] = x
     s.prev_pos[1] = y
     s.prev_pos[2] = z
-    if p.pilot_kind == PILOT_TRACKING:  # the waypoint logic above only counts passes; the reference flies
-        x_com, y_com = com_xy(p, qpos)
-        out[OUT_SPEED] = track_reference(p, s, m, qpos, qvel, ref, p.n_pos * p.dt, x_com, y_com)
+    if tracking:  # the waypoint logic above only counts passes; the reference flies
+        out[OUT_SPEED] = ref_speed  # (n_pos is a multiple of n_att: the tracker ran at this step)
         s.z_ref = z
         return
     s.vel_cmd[0] = out[OUT_VX]
@@ -183,6 +188,14 @@ def _tilt_cos(qpos) -> float:
     qy = qpos[5]
     qz = qpos[6]
     return (qw * qw - qx * qx - qy * qy + qz * qz) / (qw * qw + qx * qx + qy * qy + qz * qz)
+
+
+@njit(cache=True)
+def _plan_tilt_cos(qpos, q_ref) -> float:
+    """cos of the angle between the body z axis and the planned attitude's body z axis."""
+    bx, by, bz = body_z_W(qpos[3:7])
+    rx, ry, rz = body_z_W(q_ref)
+    return bx * rx + by * ry + bz * rz
 
 
 @njit(cache=True)
@@ -333,7 +346,10 @@ def _check_exit(p, s, qpos, qvel, poles, mode, bars) -> int:
                             bars[i, 5]) < bars[i, 6] + p.drone_radius:
             return _CRASH_GATE
     if _tilt_cos(qpos) < math.cos(p.tilt_crash):
-        return _CRASH_TILT
+        # the tracker flies planned flips (a split-S is flown inverted): it is lost only when as far from the
+        # plan's thrust direction as a waypoint pilot is from the vertical
+        if mode != MODE_PILOT or p.pilot_kind != PILOT_TRACKING or _plan_tilt_cos(qpos, s.q_ref) < math.cos(p.tilt_crash):
+            return _CRASH_TILT
     if qvel[3] ** 2 + qvel[4] ** 2 + qvel[5] ** 2 > p.rate_crash ** 2:
         return _CRASH_RATE
     if s.soc <= 0.0 or s.cutoff_time >= p.cutoff_hold:
