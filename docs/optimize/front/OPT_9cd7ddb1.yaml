@@ -1,0 +1,22 @@
+# OPT_9cd7ddb1: a Pareto-front design from `racemj optimize` (candidate a548eca6ae9b7515).
+# Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_9cd7ddb1.yaml TRACK --gains docs/optimize/gains/OPT_9cd7ddb1.yaml --pilot limit
+# (without --gains, racemj designs full gains for it on first use, which fly a little differently).
+# Objectives when optimised: lap_time_mean_s 14.18, lap_time_worst_s 17.8, energy_per_lap_wh 0.8903, mass_kg 0.3988, peak_current_a 24.51, effort_v 6.72
+name: OPT_9cd7ddb1
+shape: SY
+wheelbase_front_mm: 230.5
+wheelbase_rear_mm: 205.1
+alpha_deg: 90.0
+beta_deg: 90.0
+frame: {arm_width_mm: 8.2, arm_thickness_mm: 4.8}
+components:
+  propeller: {mass_g: 4.49}
+  battery:
+    mass_g: 61.065
+    size_mm: [52.8, 23.76, 23.76]
+    position_mm: [0.0, 0.0, 41.28]
+propulsion:
+  motor: {kv_rpm_per_v: 1760.0, resistance_ohm: 0.235111, inductance_uh: 31.4881, no_load_current_a: 1.3114}
+  propeller: {diameter_in: 5.17, pitch_in: 4.886}
+  battery: {cells: 3, capacity_mah: 690.0, internal_resistance_ohm: 0.058696}

@@ -1,0 +1,22 @@
+# OPT_f3494e35: a Pareto-front design from `racemj optimize` (candidate ec722a983046bac4).
+# Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_f3494e35.yaml TRACK --gains docs/optimize/gains/OPT_f3494e35.yaml --pilot limit
+# (without --gains, racemj designs full gains for it on first use, which fly a little differently).
+# Objectives when optimised: lap_time_mean_s 15.07, lap_time_worst_s 18.99, energy_per_lap_wh 0.8942, mass_kg 0.3963, peak_current_a 33.18, effort_v 6.65
+name: OPT_f3494e35
+shape: SY
+wheelbase_front_mm: 222.7
+wheelbase_rear_mm: 228.7
+alpha_deg: 90.0
+beta_deg: 90.0
+frame: {arm_width_mm: 8.3, arm_thickness_mm: 4.7}
+components:
+  propeller: {mass_g: 4.133}
+  battery:
+    mass_g: 59.295
+    size_mm: [52.29, 23.53, 23.53]
+    position_mm: [0.0, 0.0, 41.115]
+propulsion:
+  motor: {kv_rpm_per_v: 1720.0, resistance_ohm: 0.246174, inductance_uh: 32.9697, no_load_current_a: 1.2816}
+  propeller: {diameter_in: 4.96, pitch_in: 4.935}
+  battery: {cells: 3, capacity_mah: 670.0, internal_resistance_ohm: 0.060448}

@@ -1,0 +1,24 @@
+# Gains racemj optimize flew OPT_7b1318e4 with (scaled: racemj.analysis.fastgains)
+rate_hz: 1000.0
+att_hz: 500.0
+pos_hz: 100.0
+alt_hz: 100.0
+max_tilt_deg: 60.0
+rate_roll: {kp: 0.23115475815437111, ki: 0.4894533394271669, kd: 0.0021386960435109906, n: 500.0, out_min: -0.3041382749603491,
+  out_max: 0.3041382749603491, i_limit: 0.060827654992069824, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_pitch: {kp: 0.2807943453741412, ki: 0.5945615445382939, kd: 0.0025979727187397223, n: 500.0, out_min: -0.3041382749603492,
+  out_max: 0.3041382749603492, i_limit: 0.06082765499206984, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_yaw: {kp: 0.03759405891214694, ki: 0.1852028934196864, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1,
+  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+att_pitch: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+att_yaw: {kp: 29.963282511621077, ki: 0.0, kd: 0.0, n: 100.0, out_min: -6.0, out_max: 6.0, i_limit: 1.0, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+pos_x: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+pos_y: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+alt: {kp: 10.137582944640865, ki: 0.8069407350096531, kd: 4.457539968580886, n: 40.0, out_min: -15.0, out_max: 15.0, i_limit: 3.0,
+  d_on_measurement: true, anti_windup: clamp, kb: 0.0}

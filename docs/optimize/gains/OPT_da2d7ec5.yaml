@@ -1,0 +1,24 @@
+# Gains racemj optimize flew OPT_da2d7ec5 with (scaled: racemj.analysis.fastgains)
+rate_hz: 1000.0
+att_hz: 500.0
+pos_hz: 100.0
+alt_hz: 100.0
+max_tilt_deg: 60.0
+rate_roll: {kp: 0.2610469567447452, ki: 0.5527478895359204, kd: 0.004567898712923522, n: 500.0, out_min: -0.41067407779141646,
+  out_max: 0.41067407779141646, i_limit: 0.0821348155582833, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_pitch: {kp: 0.4816107765694357, ki: 1.0197756895776184, kd: 0.008427408133214746, n: 500.0, out_min: -0.5489592424998485,
+  out_max: 0.5489592424998485, i_limit: 0.09658731648600771, d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+rate_yaw: {kp: 0.10498887755726731, ki: 0.5172158703568049, kd: 0.0, n: 500.0, out_min: -0.3, out_max: 0.3, i_limit: 0.1,
+  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
+att_roll: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+att_pitch: {kp: 13.959547527036298, ki: 0.0, kd: 0.0, n: 100.0, out_min: -12.0, out_max: 12.0, i_limit: 1.0, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+att_yaw: {kp: 29.963282511621077, ki: 0.0, kd: 0.0, n: 100.0, out_min: -6.0, out_max: 6.0, i_limit: 1.0, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+pos_x: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+pos_y: {kp: 8.123670483618943, ki: 0.0, kd: 3.7052669427877953, n: 60.0, out_min: -20.0, out_max: 20.0, i_limit: 0.5, d_on_measurement: true,
+  anti_windup: clamp, kb: 0.0}
+alt: {kp: 10.137582944640865, ki: 0.8069407350096531, kd: 4.457539968580886, n: 40.0, out_min: -15.0, out_max: 15.0, i_limit: 3.0,
+  d_on_measurement: true, anti_windup: clamp, kb: 0.0}
