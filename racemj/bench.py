@@ -60,7 +60,7 @@ def bench_step(airframe: str = "SY250", track: str = "square", steps: int = 200_
         _bare_loop(n, m._address, d._address)
 
     def open_loop(n):
-        sim.reset((0, 0, 50))
+        sim.reset((0, 0, 5000))  # high enough that the slowly sagging open-loop hover never meets the floor
         sim.set_command(Mode.THROTTLE, sim.trim.throttle)
         sim.set_check_exit(False)
         sim.step(n)
@@ -77,11 +77,42 @@ def bench_step(airframe: str = "SY250", track: str = "square", steps: int = 200_
            "bare_mj_step_python_loop": _rate(bare_python, steps // 2),
            "bare_mj_step_compiled_loop": _rate(bare_compiled, steps),
            "open_loop_propulsion": _rate(open_loop, steps),
-           "full_stack": _rate(full_stack, steps)}
+           "full_stack": _rate(full_stack, steps),
+           "bare_mj_step_flight_states": _bare_on_flight_states(sim, track)}
     out["ratio_full_to_bare"] = out["full_stack"] / out["bare_mj_step_compiled_loop"]
+    out["ratio_full_to_bare_flight"] = out["full_stack"] / out["bare_mj_step_flight_states"]
     out["ratio_open_loop_to_bare"] = out["open_loop_propulsion"] / out["bare_mj_step_compiled_loop"]
     out["real_time_factor"] = out["full_stack"] * sim.dt
     return out
+
+
+def _bare_on_flight_states(sim, track: str, every: int = 500, burst: int = 20) -> float:
+    """Steps per second of bare ``mj_step`` from the states of a full-stack lap: every ``every`` steps the lap's
+    ``MjData`` (pose, velocities, motor torques, rotor forces) is copied and stepped ``burst`` times with those
+    inputs held (short bursts: with its controller gone the drone must not drift far). MuJoCo's own cost depends on the state (a tilted, spinning, moving drone costs ~20 % more than
+    the hover keyframe), so this is the like-for-like baseline of the full stack's physics."""
+    trk = load_track(track)
+    sim.reset(trk.start_position_W, trk.start_yaw)
+    sim.set_command(Mode.PILOT)
+    m = sim.model
+    snaps = []
+    for _ in range(20):
+        sim.step(every)
+        snap = mujoco.MjData(m)
+        mujoco.mj_copyData(snap, m, sim.data)
+        snaps.append(snap)
+    work = mujoco.MjData(m)
+    _bare_loop(10, m._address, work._address)
+    best = 0.0
+    for _ in range(20):
+        total = 0.0
+        for snap in snaps:
+            mujoco.mj_copyData(work, m, snap)
+            t0 = time.perf_counter()
+            _bare_loop(burst, m._address, work._address)
+            total += time.perf_counter() - t0
+        best = max(best, len(snaps) * burst / total)
+    return best
 
 
 class _NoopObserver:

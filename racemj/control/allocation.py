@@ -134,6 +134,17 @@ def mix(wrench_cmd: np.ndarray, mixer: np.ndarray, t_min: float, t_max: float, o
     tx = wrench_cmd[1]
     ty = wrench_cmd[2]
     tz = wrench_cmd[3]
+    # the common case first: the plain mix fits every motor (then λ = μ = 1 and c = T below, bit for bit)
+    fits = True
+    for i in range(4):
+        t = mixer[i, 0] * thrust + mixer[i, 1] * tx + mixer[i, 2] * ty + mixer[i, 3] * tz
+        if t < t_min or t > t_max:
+            fits = False
+            break
+    if fits:
+        for i in range(4):
+            out[i] = mixer[i, 0] * thrust + mixer[i, 1] * tx + mixer[i, 2] * ty + mixer[i, 3] * tz
+        return False
     lam = _max_scale(mixer, 0.0, 0.0, 0.0, tx, ty, 0.0, t_min, t_max)
     mu = _max_scale(mixer, lam * tx, lam * ty, 0.0, 0.0, 0.0, tz, t_min, t_max)
     ax = lam * tx

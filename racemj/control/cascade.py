@@ -51,6 +51,17 @@ EFFECTIVENESS_MIN = 0.2
 
 
 @njit(cache=True)
+def due(k: int, n: int) -> bool:
+    """True when a loop with divider ``n`` runs at step ``k`` (``k % n == 0``), without the integer division for
+    the common 1 kHz and 500 Hz loops (a 64-bit division costs tens of cycles, several times per step)."""
+    if n == 1:
+        return True
+    if n == 2:
+        return (k & 1) == 0
+    return k % n == 0
+
+
+@njit(cache=True)
 def thrust_effectiveness(p, s, omega: float, j: int) -> float:
     """Thrust of rotor ``j`` in the last step over its static thrust ``k_T Ω²`` at speed ``omega``, –.
 
@@ -124,7 +135,7 @@ def cascade_tick(k: int, p, s, cmd, mode: int, qpos, qvel, gains, pid, mixer) ->
             if mode == MODE_VELOCITY:
                 s.vel_cmd[0] = cmd[0]
                 s.vel_cmd[1] = cmd[1]
-        if k % p.n_pos == 0:
+        if due(k, p.n_pos):
             dt_pos = p.n_pos * dt
             if tracking:
                 pass  # the tracker wrote s.acc_des (all three axes) at this tick
@@ -140,9 +151,9 @@ def cascade_tick(k: int, p, s, cmd, mode: int, qpos, qvel, gains, pid, mixer) ->
                 s.acc_des[0] = p.velocity_gain * (s.vel_cmd[0] - qvel[0])
                 s.acc_des[1] = p.velocity_gain * (s.vel_cmd[1] - qvel[1])
             s.att_ref[2] = s.yaw_ref
-        if k % p.n_alt == 0 and not tracking:
+        if due(k, p.n_alt) and not tracking:
             s.acc_des[2] = pid_step(gains[ALT], pid[ALT], s.z_ref, qpos[2], p.n_alt * dt)
-    if k % p.n_att == 0:
+    if due(k, p.n_att):
         if tracking:
             geometric_attitude_tick(p, s, qpos, gains)
         else:
@@ -163,7 +174,7 @@ def cascade_tick(k: int, p, s, cmd, mode: int, qpos, qvel, gains, pid, mixer) ->
                 attitude_error_rates(qpos[3:7], s.att_ref[0], s.att_ref[1], s.att_ref[2],
                                      gains[ATT_ROLL:ATT_ROLL + 3], pid[ATT_ROLL:ATT_ROLL + 3], p.n_att * dt,
                                      s.rate_ref)
-    if k % p.n_rate == 0:
+    if due(k, p.n_rate):
         if mode == MODE_RATE:
             s.rate_ref[0] = cmd[0]
             s.rate_ref[1] = cmd[1]

@@ -61,7 +61,9 @@ INTEG = 0   # integral term I (output units, already multiplied by Ki)
 DSTATE = 1  # filtered derivative term D (output units)
 PREV = 2    # previous differentiated signal (e or −y)
 INIT = 3    # 0.0 until the first step after a reset
-PID_STATE_SIZE = 4
+POLE = 4    # memo of the derivative filter's pole e^{−N dt} ...
+POLE_DT = 5  # ... for this sample time dt (0: not computed yet)
+PID_STATE_SIZE = 6
 
 # Anti-windup modes stored at AW_MODE.
 AW_NONE = 0.0
@@ -158,7 +160,10 @@ def _pid_core(gains, state, error, d_signal, wrap, dt):
 
     kd = gains[KD]
     if kd != 0.0:
-        a = math.exp(-gains[N] * dt)
+        if state[POLE_DT] != dt:  # the filter pole e^{−N dt} depends on dt only: computed once per sample time
+            state[POLE_DT] = dt
+            state[POLE] = math.exp(-gains[N] * dt)
+        a = state[POLE]
         state[DSTATE] = a * state[DSTATE] + kd * (1.0 - a) / dt * delta
     d_term = state[DSTATE]
     p_term = gains[KP] * error

@@ -38,15 +38,31 @@ def motor_current_step(i0: float, v: float, omega: float, dt: float, k_e: float,
     Returns:
         (i_end, i_mean): current at the end of the step and its time average over the step, A.
     """
-    i_ss = (v - k_e * omega) / r
+    decay, g = motor_step_weights(dt, r, l)
+    return motor_current_step_weighted(i0, v, omega, k_e, r, decay, g)
+
+
+@njit(cache=True)
+def motor_step_weights(dt: float, r: float, l: float) -> tuple[float, float]:
+    """``(e^{−h}, (1 − e^{−h})/h)`` with ``h = dt R/L``: the end and mean weights of the initial current, –.
+
+    They depend on the step and the motor only, so a caller stepping several motors computes them once.
+    ``dt ≤ 0`` gives (1, 1) (nothing changes); ``L ≤ 0`` gives (0, 0) (quasi-static ``i = i_ss``).
+    """
     if dt <= 0.0:
-        return i0, i0
+        return 1.0, 1.0
     if l <= 0.0:
-        return i_ss, i_ss
+        return 0.0, 0.0
     h = dt * r / l
-    decay = math.exp(-h)
-    frac = -math.expm1(-h) / h  # (1 − e^{−h}) / h, the mean weight of the initial deviation
-    return i_ss + (i0 - i_ss) * decay, i_ss + (i0 - i_ss) * frac
+    return math.exp(-h), -math.expm1(-h) / h
+
+
+@njit(cache=True)
+def motor_current_step_weighted(i0: float, v: float, omega: float, k_e: float, r: float, decay: float,
+                                g: float) -> tuple[float, float]:
+    """:func:`motor_current_step` with its weights from :func:`motor_step_weights`: ``(i_end, i_mean)``, A."""
+    i_ss = (v - k_e * omega) / r
+    return i_ss + (i0 - i_ss) * decay, i_ss + (i0 - i_ss) * g
 
 
 @njit(cache=True)
@@ -55,12 +71,7 @@ def motor_mean_weight(dt: float, r: float, l: float) -> float:
 
     The mean current over a step is ``(1 − g) i_ss + g i0`` (see :func:`motor_current_step`).
     """
-    if dt <= 0.0:
-        return 1.0
-    if l <= 0.0:
-        return 0.0
-    h = dt * r / l
-    return -math.expm1(-h) / h
+    return motor_step_weights(dt, r, l)[1]
 
 
 @njit(cache=True)

@@ -27,7 +27,7 @@ from numba import njit
 
 from .battery import battery_ocv
 from .esc import esc_duty
-from .motor import motor_current_step, motor_mean_weight
+from .motor import motor_current_step_weighted, motor_step_weights
 
 
 @njit(cache=True)
@@ -76,7 +76,7 @@ def powertrain_step(throttle: np.ndarray, omega: np.ndarray, current: np.ndarray
         Advance the state of charge with ``soc_after(soc, i_batt, dt, capacity)``.
     """
     n = throttle.shape[0]
-    g = motor_mean_weight(dt, r, l)
+    decay, g = motor_step_weights(dt, r, l)
     v_oc = battery_ocv(soc, soc_table, volt_table, cells)
     for j in range(n):
         limited_out[j] = 0.0
@@ -114,7 +114,7 @@ def powertrain_step(throttle: np.ndarray, omega: np.ndarray, current: np.ndarray
         else:
             d = esc_duty(throttle[j], idle_duty)
             v = d * v_batt
-        i_end, i_mean = motor_current_step(current[j], v, omega[j], dt, k_e, r, l)
+        i_end, i_mean = motor_current_step_weighted(current[j], v, omega[j], k_e, r, decay, g)
         current[j] = i_end
         i_mean_out[j] = i_mean
         v_motor_out[j] = v

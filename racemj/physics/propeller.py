@@ -60,8 +60,12 @@ def _inflow_residual(v: float, c0: float, c1: float, va: float, vp: float, k: fl
 
 
 @njit(cache=True)
-def _solve_inflow(c0: float, c1: float, va: float, vp: float, k: float) -> float:
-    """Root ``v ≥ 0`` of ``k v √(vp² + (va + v)²) = c0 − c1 (va + v)``, m/s (see module docstring)."""
+def _solve_inflow(c0: float, c1: float, va: float, vp: float, k: float, guess: float = -1.0) -> float:
+    """Root ``v ≥ 0`` of ``k v √(vp² + (va + v)²) = c0 − c1 (va + v)``, m/s (see module docstring).
+
+    ``guess``: a start inside the bracket (the last step's solution, which the simulator keeps) saves
+    most Newton iterations; outside it (default −1) Newton starts from the bracket's upper end.
+    """
     if c0 <= 0.0:
         return 0.0
     vp = abs(vp)
@@ -77,7 +81,7 @@ def _solve_inflow(c0: float, c1: float, va: float, vp: float, k: float) -> float
         else:
             hi = lo  # net upflow (strong edgewise flow while descending): root in [0, −va]
             lo = 0.0
-    v = hi
+    v = guess if lo < guess < hi else hi
     for _ in range(_NEWTON_MAX_ITER):
         f, df = _inflow_residual(v, c0, c1, va, vp, k)
         if f == 0.0:
@@ -154,18 +158,19 @@ def induced_velocity(omega: float, v_axial: float, v_inplane: float, k_t: float,
 
 @njit(cache=True)
 def rotor_thrust(omega: float, v_axial: float, v_inplane: float, k_t: float, bem_slope: float,
-                 rho: float, area: float) -> tuple[float, float]:
+                 rho: float, area: float, v_guess: float = -1.0) -> tuple[float, float]:
     """Thrust along the rotor axis and induced velocity, ``(T [N], v_i [m/s])``.
 
     ``T = a1 Ω² − a2 Ω (V_axial + v_i)`` at the self-consistent ``v_i``; exactly ``k_T Ω²`` at zero
-    airspeed; clamped to 0 when windmilling. Arguments as :func:`induced_velocity`.
+    airspeed; clamped to 0 when windmilling. Arguments as :func:`induced_velocity`; ``v_guess`` (m/s) is an
+    optional warm start for the inflow solver (e.g. the previous step's ``v_i``; same root either way).
     """
     if omega <= 0.0:
         return 0.0, 0.0
     a1 = bem_gain(k_t, bem_slope, rho, area)
     c0 = a1 * omega * omega
     c1 = bem_slope * omega
-    v_i = _solve_inflow(c0, c1, v_axial, v_inplane, 2.0 * rho * area)
+    v_i = _solve_inflow(c0, c1, v_axial, v_inplane, 2.0 * rho * area, v_guess)
     thrust = c0 - c1 * (v_axial + v_i)
     if thrust < 0.0:
         thrust = 0.0

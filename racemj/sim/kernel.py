@@ -35,7 +35,7 @@ import math
 from numba import njit
 
 from ..control.attitude import body_z_W, quat_to_rpy
-from ..control.cascade import MODE_PILOT, PILOT_TRACKING, cascade_tick, com_xy
+from ..control.cascade import MODE_PILOT, PILOT_TRACKING, cascade_tick, com_xy, due
 from ..control.pid import pid_reset
 from ..guidance.pilot import EVENT_GATE, EVENT_MISS, EVENT_REACHED, OUT_EVENT, OUT_PSI_REF, OUT_SPEED, OUT_VX, \
     OUT_VY, OUT_Z_REF, pilot_step
@@ -118,7 +118,8 @@ def aero_forces(p, s, qpos, qvel, xfrc) -> None:
         vz = qvel[2] + r20 * cx + r21 * cy + r22 * cz
         v_ax, v_in = disc_velocity(vx, vy, vz, r02, r12, r22)
         omega = qvel[6 + j]
-        thrust, _ = rotor_thrust(omega, v_ax, v_in, p.k_t, p.bem_slope, p.rho, p.disc_area)
+        thrust, v_i = rotor_thrust(omega, v_ax, v_in, p.k_t, p.bem_slope, p.rho, p.disc_area, s.v_induced[j])
+        s.v_induced[j] = v_i
         s.thrust[j] = thrust
         s.in_vortex_ring[j] = 1.0 if in_vortex_ring(v_ax, v_in, p.v_hover_inflow, 1.0) else 0.0
         q_drag = p.spin[j] * rotor_drag_torque(omega, p.k_q)
@@ -148,11 +149,11 @@ def pilot_tick(k, p, s, m, qpos, qvel, pilot, track) -> None:
     pilot_p, out, ref = pilot
     tracking = p.pilot_kind == PILOT_TRACKING
     ref_speed = 0.0
-    if tracking and k % p.n_att == 0:  # the reference is sampled at the attitude loop's rate (it turns fast)
+    if tracking and due(k, p.n_att):  # the reference is sampled at the attitude loop's rate (it turns fast)
         x_com, y_com = com_xy(p, qpos)
         ref_speed = track_reference(p, s, m, qpos, qvel, ref, p.n_att * p.dt, x_com, y_com)
         out[OUT_SPEED] = ref_speed
-    if k % p.n_pos != 0:
+    if not due(k, p.n_pos):
         return
     waypoints, gates, v_turn, _, passes, _, stacked = track
     x = qpos[0]
@@ -206,7 +207,10 @@ def _record_metrics(p, s, m, qpos, qvel, legs, mode) -> None:
     speed = math.sqrt(qvel[0] ** 2 + qvel[1] ** 2 + qvel[2] ** 2)
     m.max_speed = max(m.max_speed, speed)
     m.speed_sum += speed
-    m.max_tilt = max(m.max_tilt, math.acos(min(max(_tilt_cos(qpos), -1.0), 1.0)))
+    c = _tilt_cos(qpos)
+    if c < m.min_cos_tilt:  # a new largest tilt: only then the arc cosine
+        m.min_cos_tilt = c
+        m.max_tilt = math.acos(min(max(c, -1.0), 1.0))
     m.max_rate = max(m.max_rate, math.sqrt(qvel[3] ** 2 + qvel[4] ** 2 + qvel[5] ** 2))
     m.min_vbatt = min(m.min_vbatt, s.vbatt)
     m.peak_ibatt = max(m.peak_ibatt, s.ibatt)

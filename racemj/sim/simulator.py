@@ -281,6 +281,7 @@ class Simulator:
         s["z_ref"] = float(position_W[2])
         s["prev_pos"] = position_W
         self.M[0]["min_vbatt"] = s["vbatt"]
+        self.M[0]["min_cos_tilt"] = 2.0  # above any cosine: the first step sets the largest tilt
         self.M[0]["ref_rate_min"] = 1.0
         seg = self.seg
         seg["effort_min"] = np.inf

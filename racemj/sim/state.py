@@ -172,6 +172,7 @@ STATE = _r(
     ("torque", M4, "N·m", "motor shaft torques of the last step"),
     ("thrust", M4, "N", "rotor thrusts of the last step"),
     ("in_vortex_ring", M4, "–", "1 where the rotor was in the vortex-ring region in the last step"),
+    ("v_induced", M4, "m/s", "induced velocity of each rotor in the last step (the inflow solver's warm start)"),
     ("cutoff_time", (), "s", "time the loaded cell voltage has stayed under the cut-off"),
     # controller
     ("throttle", M4, "–", "ESC commands"),
@@ -217,6 +218,7 @@ METRICS = _r(
     ("max_speed", (), "m/s", "top speed"),
     ("speed_sum", (), "m/s·step", "Σ speed, for the mean"),
     ("max_tilt", (), "rad", "largest tilt"),
+    ("min_cos_tilt", (), "–", "cosine of the largest tilt (compared each step; the angle is taken only on a new maximum)"),
     ("max_rate", (), "rad/s", "largest body-rate norm"),
     ("min_vbatt", (), "V", "lowest pack voltage"),
     ("peak_current", M4, "A", "highest step-mean current per motor"),
