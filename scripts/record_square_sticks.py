@@ -23,7 +23,8 @@ DATA = Path(__file__).resolve().parents[1] / "tests" / "data"
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--rate", type=float, default=100.0, help="stick sample rate, Hz (default 100)")
+    ap.add_argument("--rate", type=float, default=1000.0,
+                    help="stick sample rate, Hz (default 1000: the rate loop's, at which the open-loop replay flies the lap)")
     ap.add_argument("--out", type=Path, default=DATA / "square_lap_sticks.csv")
     args = ap.parse_args()
     profile = load_rates(DATA / "square_lap_rates.yaml")

@@ -134,11 +134,11 @@ def test_batch_equals_sequential_bit_for_bit():
 
 
 def test_acro_replay_of_recorded_square_sticks():
-    """Open-loop replay of the pilot's lap as sticks (tests/data, 100 Hz, sample-and-hold at the file's rate).
+    """Open-loop replay of the pilot's lap as sticks (tests/data: 1 kHz, the rate loop's rate, sample-and-hold).
 
-    Measured on the 2-core dev box: gates 1–4 pass (4 of the lap's 5 passes); the last pass, back through the
-    start gate after the second 50 m straight, is missed — open-loop sticks drift (attitude errors integrate
-    into position). The first two gates are passed at the pilot's times (0.94 s, 1.78 s) within 0.1 s.
+    Measured on the 2-core dev box: all 5 passes of the lap (the start gate twice), lap 9.715 s against the
+    pilot's 9.52 s, no gate missed. At 500 Hz the same lap passes 4, at 250 Hz 2: open-loop sticks drift
+    (attitude errors integrate into position), and only sticks at the rate loop's own rate keep it on line.
     """
     from racemj.control.rates import load_rates
     from racemj.envs.sticks import fly_sticks
@@ -146,11 +146,13 @@ def test_acro_replay_of_recorded_square_sticks():
     from racemj.tracks import load_track
     from racemj.vehicle import load_vehicle
 
-    sticks = load_sticks(DATA / "square_lap_sticks.csv", 100.0, hold=True)
-    run = fly_sticks(load_vehicle("SY250"), load_track("square"), sticks, 100.0,
+    sticks = load_sticks(DATA / "square_lap_sticks.csv", 1000.0, hold=True)
+    run = fly_sticks(load_vehicle("SY250"), load_track("square"), sticks, 1000.0,
                      profile=load_rates(DATA / "square_lap_rates.yaml"))
-    assert run.passes >= 4  # gates 1, 2, 3, 4 (the recording's 4 of 5; see the docstring)
-    t = run.episode.result.pass_times_s
+    assert run.passes == 5 and run.misses == 0  # the whole lap, start gate to start gate
+    r = run.episode.result
+    assert len(r.lap_times_s) == 1 and r.lap_times_s[0] == pytest.approx(9.52, rel=0.05)  # the pilot's lap ± 5 %
+    t = r.pass_times_s
     assert t[0] == pytest.approx(0.94, abs=0.1) and t[1] == pytest.approx(1.78, abs=0.1)
 
 
