@@ -16,7 +16,6 @@ import io
 from pathlib import Path
 
 import gymnasium as gym
-import numpy as np
 
 import racemj.envs  # noqa: F401 - registers racemj/Race-v0
 from racemj.envs.learn import cem, evaluate, random_policy_return

@@ -6,7 +6,6 @@ one ~24 m triangle, paper pilot, no seed frames) in one process, so the whole fi
 
 from __future__ import annotations
 
-import math
 import shutil
 from pathlib import Path
 

@@ -138,7 +138,7 @@ def _fig_lap_vs_limits(per_pilot_means: dict, lim: dict, path: Path) -> None:
 
 def pilot_sections(sweep: Path, rows: list[dict], frames: list[str], tracks: list[str]) -> list[str]:
     """Markdown lines of the pilot comparison (empty if the sweep flew one pilot only); writes its tables and figures."""
-    from .report import _claims, _f, _fig_heatmap, _md_table, _ok, _spearman, _summary, _trace, _write_csv
+    from .report import _claims, _f, _fig_heatmap, _md_table, _ok, _spearman, _summary, _trace, _write_csv, per_frame_means
 
     groups = group_runs(rows)
     pilots = [p for p in PILOT_ORDER if any(k[2] == p for k in groups)]
@@ -311,15 +311,7 @@ def pilot_sections(sweep: Path, rows: list[dict], frames: list[str], tracks: lis
         cell = {(a, t): {**s["rows"][0], "lap_time_s": s["lap"][0] if s["lap"][2] else None,
                          "status": "completed" if s["lap"][2] else s["rows"][0]["status"]}
                 for (a, t, pp), s in stats.items() if pp == p}
-        common = [t for t in tracks if all((a, t) in cell and _ok(cell[(a, t)]) for a in frames)]
-        per_frame = {}
-        for a in frames:
-            rs = [cell[(a, t)] for t in common]
-            r0 = next(r for r in rows if r["airframe"] == a)
-            per_frame[a] = {"name": a, "shape": r0["shape"], "wheelbase_mm": r0["wheelbase_front_mm"],
-                            "mass_g": r0["mass_g"], "hover_thrust_n": r0["hover_thrust_n"],
-                            "lap_time_s": float(np.mean([r["lap_time_s"] for r in rs])) if rs else None,
-                            "effort_v_max": float(np.mean([r["effort_v_max"] for r in rs])) if rs else None}
+        common, per_frame = per_frame_means(cell, frames, tracks, rows)
         traces = {}
         for a in frames:
             r = cell.get((a, "square"))

@@ -333,6 +333,27 @@ def report_is_current(sweep_dir: str | Path) -> bool:
 
 # ---- the report --------------------------------------------------------------------------------------------------------
 
+def per_frame_means(cell: dict, frames: list, tracks: list, rows: list) -> tuple[list, dict]:
+    """Per-frame aggregates over the tracks every frame completed (so means compare like with like).
+
+    Args:
+        cell: ``{(airframe, track): row}``.  frames, tracks: the orders.  rows: any rows of each frame (shape, mass).
+
+    Returns:
+        (common tracks, ``{airframe: {name, shape, wheelbase_mm, mass_g, hover_thrust_n, lap_time_s, effort_v_max}}``).
+    """
+    common = [t for t in tracks if all((a, t) in cell and _ok(cell[(a, t)]) for a in frames)]
+    per_frame = {}
+    for a in frames:
+        rs = [cell[(a, t)] for t in common]
+        any_r = next(r for r in rows if r["airframe"] == a)
+        per_frame[a] = {"name": a, "shape": any_r["shape"], "wheelbase_mm": any_r["wheelbase_front_mm"],
+                        "mass_g": any_r["mass_g"], "hover_thrust_n": any_r["hover_thrust_n"],
+                        "lap_time_s": float(np.mean([r["lap_time_s"] for r in rs])) if rs else None,
+                        "effort_v_max": float(np.mean([r["effort_v_max"] for r in rs])) if rs else None}
+    return common, per_frame
+
+
 def build_report(sweep_dir: str | Path) -> Path:
     """Write ``report.md``, ``tables/*.csv`` and the PNG figures into ``sweep_dir``; returns the report path.
 
@@ -360,16 +381,7 @@ def build_report(sweep_dir: str | Path) -> Path:
 
     make_dirs(sweep / "tables")
 
-    # per-frame aggregates over the tracks every frame completed (so means compare like with like)
-    common = [t for t in tracks if all((a, t) in cell and _ok(cell[(a, t)]) for a in frames)]
-    per_frame = {}
-    for a in frames:
-        rs = [cell[(a, t)] for t in common]
-        any_r = next(r for r in prim if r["airframe"] == a)
-        per_frame[a] = {"name": a, "shape": any_r["shape"], "wheelbase_mm": any_r["wheelbase_front_mm"],
-                        "mass_g": any_r["mass_g"], "hover_thrust_n": any_r["hover_thrust_n"],
-                        "lap_time_s": float(np.mean([r["lap_time_s"] for r in rs])) if rs else None,
-                        "effort_v_max": float(np.mean([r["effort_v_max"] for r in rs])) if rs else None}
+    common, per_frame = per_frame_means(cell, frames, tracks, prim)
 
     md = ["# Sweep report", ""]
     status_counts = {}

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import sys
 
 
 def cmd_optimize(args) -> int:

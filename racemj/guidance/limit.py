@@ -42,7 +42,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..conventions import AIR_DENSITY, GRAVITY
-from .laws import turn_entry_speed, wrap_angle
+from .laws import wrap_angle
 from .params import PilotParams
 
 LIMIT_SOC = 0.5

@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .evaluate import OBJECTIVE_COLUMNS, objective_values
+from .evaluate import objective_values
 from .problem import OBJECTIVES, REAL_VARIABLES
 
 VALUE_KEYS = ("shape",) + tuple(REAL_VARIABLES) + ("cells",)

@@ -12,7 +12,6 @@ heading, thrusts from the hover allocation). Both minimise the sum of the leg ti
 from __future__ import annotations
 
 import math
-import time
 from dataclasses import asdict, dataclass, replace
 
 import numpy as np
