@@ -64,10 +64,60 @@ def check_output_dir(out_dir: str | Path, flag: str = "--out") -> Path:
     return probe_dir(out_dir, flag)
 
 
-def save_episode(episode: Episode, out_dir: str | Path) -> dict[str, Path]:
-    """Write ``trace.parquet`` and ``summary.json`` of a run into ``out_dir``; returns their paths."""
+def save_episode(episode: Episode, out_dir: str | Path, *, trace: bool = True) -> dict[str, Path]:
+    """Write ``trace.parquet`` (unless a :class:`TraceStream` wrote it already: ``trace=False``) and
+    ``summary.json`` of a run into ``out_dir``; returns their paths."""
     out = check_output_dir(out_dir)
     paths = {"trace": out / "trace.parquet", "summary": out / "summary.json"}
-    write_trace(paths["trace"], episode.trace, episode.columns)
+    if trace:
+        write_trace(paths["trace"], episode.trace, episode.columns)
     write_json(paths["summary"], episode.result.as_dict())
     return paths
+
+
+class TraceStream:
+    """Runner observer that writes the trace to ``path`` (Parquet) chunk by chunk, as the run goes.
+
+    A long run then holds one chunk of trace in memory instead of all of it (fly with ``keep_trace=False``).
+    The file is written under a temporary name and renamed when the run ends (:func:`racemj.io.atomic_path`),
+    so an interrupted run leaves the previous file intact. Use it as a context manager around the run.
+    """
+
+    def __init__(self, path: str | Path, flag: str = "--out") -> None:
+        self.path = Path(path)
+        self.flag = flag
+        self.rows = 0
+        self._writer = None
+        self._ctx = None
+
+    def __enter__(self) -> TraceStream:
+        from .io import atomic_path
+
+        self._ctx = atomic_path(self.path, self.flag)
+        self._tmp = self._ctx.__enter__()
+        return self
+
+    def __exit__(self, *exc) -> bool:
+        if self._writer is not None:
+            self._writer.close()
+        return bool(self._ctx.__exit__(*exc))
+
+    def on_reset(self, sim) -> None:
+        pass
+
+    def on_chunk(self, sim, rows: np.ndarray) -> None:
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        from .sim.state import TRACE_COLUMNS, trace_matrix
+
+        m = trace_matrix(rows)
+        table = pa.table({name: m[:, i] for i, name in enumerate(TRACE_COLUMNS)})
+        if self._writer is None:
+            self._writer = pq.ParquetWriter(self._tmp, table.schema)
+        self._writer.write_table(table)
+        self.rows += len(rows)
+
+    def on_end(self, sim, result) -> None:
+        if self._writer is None:  # a run that ended before its first chunk still leaves a readable trace
+            self.on_chunk(sim, sim.trace_records[:0])

@@ -106,3 +106,20 @@ def test_user_airframes_fly_square_with_their_own_gains(name, gains_cache, monke
     r = fly(v, load_track("square"), gains=gains).result
     assert r.status == ExitStatus.COMPLETED and r.gate_misses == 0
     assert r.saturation_time_s < 0.2 * r.sim_time_s and not r.warnings
+
+
+def test_trace_streams_to_disk_chunk_by_chunk(tmp_path):
+    """A long run need not hold its trace: TraceStream writes each chunk, and the file equals the in-memory trace."""
+    from racemj.results import TraceStream, read_trace
+    from racemj.sim.state import TRACE_COLUMNS
+
+    vehicle, track = load_vehicle("SY250"), load_track("square")
+    kept = fly(vehicle, track)
+    path = tmp_path / "trace.parquet"
+    with TraceStream(path) as stream:
+        streamed = fly(vehicle, track, observers=(stream,), keep_trace=False)
+    assert len(streamed.records) == 0 and stream.rows == len(kept.records)  # nothing held, every row written
+    disk = read_trace(path)
+    assert list(disk) == list(TRACE_COLUMNS)
+    np.testing.assert_array_equal(np.column_stack([disk[c] for c in TRACE_COLUMNS]), kept.trace)
+    assert streamed.result.as_dict() == kept.result.as_dict()

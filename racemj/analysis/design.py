@@ -417,8 +417,22 @@ def _with_settling_bound(design: LoopDesign, req) -> LoopDesign:
     return replace(design, why=why)
 
 
+class _LoopsDone(dict):
+    """The design's loop table; reports each loop the first time it is designed (``progress(name)``)."""
+
+    def __init__(self, progress=None) -> None:
+        super().__init__()
+        self.progress = progress
+
+    def __setitem__(self, name, design) -> None:
+        new = name not in self
+        super().__setitem__(name, design)
+        if new and self.progress is not None:
+            self.progress(name)
+
+
 def design_airframe(vehicle, requirements: Requirements | None = None, *, sim=None,
-                    base: CascadeGains = DEFAULT_GAINS) -> DesignResult:
+                    base: CascadeGains = DEFAULT_GAINS, progress=None) -> DesignResult:
     """Tune every loop of ``vehicle``'s cascade, inner to outer, against ``requirements``.
 
     Roll and pitch differ only by their inertia, so the pitch rate loop is the roll design scaled by
@@ -431,6 +445,7 @@ def design_airframe(vehicle, requirements: Requirements | None = None, *, sim=No
         sim: an existing :class:`~racemj.sim.simulator.Simulator` of the vehicle (built if None; only
             its compiled model and hover trim are used — no simulation is run).
         base: gains supplying loop rates, tilt limit, output limits and anti-windup settings.
+        progress: called with each loop's name (:data:`~racemj.control.gains.LOOP_NAMES`) once it is designed.
     """
     from ..sim.simulator import Simulator
 
@@ -441,7 +456,7 @@ def design_airframe(vehicle, requirements: Requirements | None = None, *, sim=No
     plants = loop_plants(sim, base)
     sep = req.separation_min
     tau = plants.tau_motor
-    loops: dict[str, LoopDesign] = {}
+    loops: dict[str, LoopDesign] = _LoopsDone(progress)
 
     def lim(name):
         return effort_limit(name, base)

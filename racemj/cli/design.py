@@ -67,6 +67,7 @@ def format_table(result) -> str:
 def run(args) -> int:
     from ..airframe.spec import seed_airframe_names
     from ..analysis.design import design_airframe, save_tuned_gains, write_design_plots
+    from ..control.gains import LOOP_NAMES
     from ..analysis.requirements import load_requirements
     from ..errors import RacemjError
     from ..vehicle import load_vehicle
@@ -98,10 +99,15 @@ def run(args) -> int:
                leave=False, dynamic_ncols=True)
     for vehicle in bar:
         bar.set_postfix_str(vehicle.name)
-        if not args.quiet and len(vehicles) == 1:
-            print(f"racemj: designing {vehicle.name}'s loops (rate, attitude, x-y, altitude): about 10 s",
-                  file=sys.stderr, flush=True)
-        result = design_airframe(vehicle, req)
+        loop_bar = tqdm(total=len(LOOP_NAMES), desc=f"design {vehicle.name}", unit="loop", file=sys.stderr,
+                        disable=args.quiet, leave=False, dynamic_ncols=True)
+
+        def done(name, loop_bar=loop_bar):
+            loop_bar.set_postfix_str(name, refresh=False)
+            loop_bar.update(1)
+
+        result = design_airframe(vehicle, req, progress=done)
+        loop_bar.close()
         results.append(result)
         if args.save:
             path = save_tuned_gains(vehicle, result, models_dir=roots[vehicle.name])

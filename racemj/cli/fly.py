@@ -158,8 +158,13 @@ def cmd_fly(args) -> int:
             episode = fly_sticks(vehicle, track, sticks, rate, profile=profile, mode=args.stick_mode or "acro",
                                  angle_limit_deg=args.angle_limit or ANGLE_LIMIT_DEG, gains=gains).episode
         else:
-            episode = fly(vehicle, track, gains=gains, pilot=pilot, timeout_s=timeout, observers=tuple(observers))
-    paths = save_episode(episode, out)
+            # the trace goes to disk chunk by chunk (long runs hold one chunk); only the plots need it all
+            from ..results import TraceStream
+
+            stream = stack.enter_context(TraceStream(out / "trace.parquet"))
+            episode = fly(vehicle, track, gains=gains, pilot=pilot, timeout_s=timeout,
+                          observers=(*observers, stream), keep_trace=bool(args.plot))
+    paths = save_episode(episode, out, trace=args.sticks is not None)
     if args.plot:
         from ..viz.plots import plot_effort_thrust, plot_lap_top_view
 

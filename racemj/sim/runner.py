@@ -156,7 +156,7 @@ def default_timeout(track: Track) -> float:
 
 def fly(vehicle: Vehicle, track: Track, *, gains: CascadeGains | None = None, pilot: PilotParams | None = None,
         timeout_s: float | None = None, trace_hz: float = 100.0, chunk_s: float = 0.5,
-        observers: tuple[Observer, ...] = (), sim: Simulator | None = None) -> Episode:
+        observers: tuple[Observer, ...] = (), sim: Simulator | None = None, keep_trace: bool = True) -> Episode:
     """Fly ``track.laps`` laps of ``track`` with the FPV pilot and return the episode.
 
     Args:
@@ -169,6 +169,8 @@ def fly(vehicle: Vehicle, track: Track, *, gains: CascadeGains | None = None, pi
         chunk_s: simulated time per compiled chunk between observer calls, s.
         observers: :class:`Observer` hooks (logging, rerun, rendering).
         sim: an existing simulator for this vehicle and track (reused to save set-up time).
+        keep_trace: hold the whole trace in the episode; False keeps none (observers, e.g.
+            :class:`racemj.results.TraceStream`, still see every chunk), so memory stays one chunk.
     """
     sim = sim or Simulator(vehicle, gains=gains, track=track, pilot=pilot)
     every = round(1.0 / (trace_hz * sim.dt))
@@ -189,9 +191,11 @@ def fly(vehicle: Vehicle, track: Track, *, gains: CascadeGains | None = None, pi
     status = ExitStatus.RUNNING
     while status == ExitStatus.RUNNING:
         status = sim.step(chunk, trace_every=every)
-        traces.append(sim.trace_records.copy())
+        chunk_rows = sim.trace_records.copy()
+        if keep_trace:
+            traces.append(chunk_rows)
         for obs in observers:
-            obs.on_chunk(sim, traces[-1])
+            obs.on_chunk(sim, chunk_rows)
     records = np.concatenate(traces) if traces else TRACE.zeros(0)
     result = summarize(sim, track, ExitStatus(status))
     for obs in observers:
