@@ -6,6 +6,7 @@ import json
 import shutil
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import racemj.batch.sweep as sweep_mod
@@ -173,6 +174,23 @@ def test_report(reference):
                 "topview_square.png"):
         assert (out / png).stat().st_size > 1000
     assert (out / "tables" / "table14_i.csv").read_text().count("\n") == 1 + 2 * 12 * 4  # frames × legs × motors
+
+
+def test_report_folds_seeds_into_mean_spread_and_n(tmp_path):
+    import csv
+
+    runs = expand_runs(["SY250", "HS200"], ["square"], seeds=3)
+    run_sweep(runs, tmp_path, jobs=2, progress=False)
+    text = build_report(tmp_path).read_text()
+    assert "3 seeds each, shown as their mean" in text
+    laps = {}
+    with open(tmp_path / "results.csv") as fh:
+        for r in csv.DictReader(fh):
+            laps.setdefault(r["airframe"], []).append(float(r["lap_time_s"]))
+    for name, values in laps.items():
+        assert len(values) == 3 and len(set(values)) > 1  # the seeds' starts differ, so do their laps
+        cell = f"{np.mean(values):.2f} ± {np.std(values, ddof=1):.2f} (n 3/3)"
+        assert cell in text, (name, cell)  # the lap table shows mean ± std and n
 
 
 def test_cli_sweep(reference, tmp_path, capsys):

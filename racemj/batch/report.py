@@ -2,8 +2,9 @@
 
 :func:`build_report` reads a sweep folder (``results.parquet`` + ``runs/<id>/summary.json`` and the
 traces of ``square``) and writes ``report.md``, ``tables/*.csv`` and PNG figures next to them.
-Where a sweep holds several configurations of one airframe × track (laps, gain sets, seeds), the
-report uses the first one of the table (lowest laps, first gain set, seed 0).
+Where a sweep holds several seeds of one airframe × track, every table and figure shows their mean (the lap
+table adds ± the standard deviation and n); other configurations (laps, gain sets) use the first one of the
+table (lowest laps, first gain set).
 """
 
 from __future__ import annotations
@@ -70,6 +71,73 @@ def _trace(sweep: Path, run_id: str) -> dict[str, np.ndarray] | None:
 
 def _ok(r: dict) -> bool:
     return r["status"] == "completed" and r["lap_time_s"] is not None
+
+
+def _lap_cell(r: dict) -> str:
+    """A lap-time cell: the mean, and with several seeds ± their standard deviation and n (completed/flown)."""
+    text = _f(r["lap_time_s"])
+    n = r.get("n_seeds") or 1
+    if n > 1:
+        std = r.get("lap_time_std_s")
+        text += (f" ± {_f(std)}" if std is not None else "") + f" (n {r.get('n_completed', n)}/{n})"
+    return text
+
+
+def _mean(values) -> float | None:
+    vals = [float(v) for v in values if v is not None and math.isfinite(float(v))]
+    return float(np.mean(vals)) if vals else None
+
+
+def _seed_groups(rows: list[dict]) -> dict:
+    """Rows of one configuration (airframe, track, laps, gains) that differ only by their seed."""
+    groups: dict = {}
+    for r in rows:
+        groups.setdefault((r["airframe"], r["track"], r.get("laps"), r.get("gains") or ""), []).append(r)
+    return groups
+
+
+def aggregate_seeds(rows: list[dict], summaries: dict) -> tuple[list[dict], dict]:
+    """Rows and summaries with the seeds of each configuration folded into their means.
+
+    The first row of a group stands for it, with ``lap_time_s`` (and every numeric column) the mean over
+    its completed seeds, ``lap_time_std_s`` their standard deviation, ``n_seeds`` and ``n_completed``;
+    its summary's per-leg splits, efforts and thrust extremes become the means of the seeds' (the mean
+    of each seed's extreme). A group with one seed is left as it is (``n_seeds`` 1).
+    """
+    out_rows, out_sum = [], dict(summaries)
+    for group in _seed_groups(rows).values():
+        first = dict(group[0])
+        done = [r for r in group if _ok(r)]
+        first["n_seeds"], first["n_completed"] = len(group), len(done)
+        if len(group) == 1:
+            first["lap_time_std_s"] = None
+            out_rows.append(first)
+            continue
+        for key, value in group[0].items():
+            if isinstance(value, (int, float)) and not isinstance(value, bool) and key not in ("laps", "seed"):
+                first[key] = _mean(r[key] for r in (done or group))
+        laps = [float(r["lap_time_s"]) for r in done]
+        first["lap_time_s"] = float(np.mean(laps)) if laps else None
+        first["lap_time_std_s"] = float(np.std(laps, ddof=1)) if len(laps) > 1 else None
+        if len(done) < len(group):
+            first["status"] = "completed" if done else group[0]["status"]
+        seg_lists = [summaries.get(r["run_id"], {}).get("segments") or [] for r in (done or group)]
+        if seg_lists and seg_lists[0] and all(len(x) == len(seg_lists[0]) for x in seg_lists):
+            merged = []
+            for legs in zip(*seg_lists):
+                leg = dict(legs[0])
+                for k in ("split_s", "effort_v_min", "effort_v_max"):
+                    leg[k] = _mean(x.get(k) for x in legs)
+                for k in ("thrust_dev_n_max", "thrust_dev_n_min"):
+                    cols = [x.get(k) or [] for x in legs]
+                    if cols[0] and all(len(c) == len(cols[0]) for c in cols):
+                        leg[k] = [_mean(c[j] for c in cols) for j in range(len(cols[0]))]
+                merged.append(leg)
+            summary = dict(summaries.get(first["run_id"], {}))
+            summary["segments"], summary["lap_time_s"] = merged, first["lap_time_s"]
+            out_sum[first["run_id"]] = summary
+        out_rows.append(first)
+    return out_rows, out_sum
 
 
 def _spearman(x, y) -> float:
@@ -373,10 +441,12 @@ def build_report(sweep_dir: str | Path) -> Path:
     pilots = [r.get("pilot") or "paper" for r in all_rows]
     first_pilot = "paper" if "paper" in pilots else pilots[0]
     rows = [r for r, p in zip(all_rows, pilots) if p == first_pilot]
-    prim = _primary_rows(rows)
+    summaries = {r["run_id"]: _summary(sweep, r["run_id"]) for r in rows}
+    folded, summaries = aggregate_seeds(rows, summaries)
+    prim = _primary_rows(folded)
     frames, tracks = _airframe_order(prim), _track_order(prim)
     cell = {(r["airframe"], r["track"]): r for r in prim}
-    summaries = {r["run_id"]: _summary(sweep, r["run_id"]) for r in prim}
+    seeds = max((r.get("n_seeds") or 1) for r in prim)
     from ..io import make_dirs
 
     make_dirs(sweep / "tables")
@@ -388,7 +458,8 @@ def build_report(sweep_dir: str | Path) -> Path:
     for r in rows:
         status_counts[r["status"]] = status_counts.get(r["status"], 0) + 1
     md.append(f"{len(rows)} runs ({len(frames)} airframes × {len(tracks)} tracks"
-              f"{'; the tables use the first configuration of each pair' if len(rows) > len(prim) else ''}): "
+              f"{f'; {seeds} seeds each, shown as their mean' if seeds > 1 else ''}"
+              f"{'; the tables use the first configuration of each pair' if len(folded) > len(prim) else ''}): "
               + ", ".join(f"{n} {s}" for s, n in sorted(status_counts.items())) + ".")
     bad = [r for r in rows if r["status"] != "completed"]
     if bad:
@@ -400,7 +471,7 @@ def build_report(sweep_dir: str | Path) -> Path:
     for a in frames:
         r0 = per_frame[a]
         head_rows.append([a, _f(r0["mass_g"], ".0f")] + [
-            _f(cell[(a, t)]["lap_time_s"]) if (a, t) in cell and _ok(cell[(a, t)]) else cell.get((a, t), {}).get("status", "—")
+            _lap_cell(cell[(a, t)]) if (a, t) in cell and _ok(cell[(a, t)]) else cell.get((a, t), {}).get("status", "—")
             for t in tracks] + [_f(r0["lap_time_s"]), _f(r0["effort_v_max"])])
     md.append(_md_table(["airframe", "mass g", *tracks, "mean lap s", "mean peak effort V"], head_rows))
     _write_csv(sweep / "tables" / "lap_times.csv", ["airframe", "mass_g", *tracks, "mean_lap_s", "mean_peak_effort_v"],
@@ -408,6 +479,8 @@ def build_report(sweep_dir: str | Path) -> Path:
     laps = sorted({r["laps"] for r in prim if r.get("laps")})
     laps_label = ("one lap" if laps == [1] else f"mean of {laps[0]} laps" if len(laps) == 1
                   else "mean lap of " + "/".join(map(str, laps)) + " laps")
+    if seeds > 1:
+        laps_label += f", mean of {seeds} seeds"
     _fig_heatmap(cell, frames, tracks, sweep / "lap_time_heatmap.png", laps_label)
     _fig_shape_wheelbase(per_frame, sweep / "shape_wheelbase.png")
     md += ["", f"Mean over the tracks every frame completed ({', '.join(common) or 'none'}).", "",
