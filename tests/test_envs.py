@@ -214,3 +214,24 @@ def test_learning_smoke():
     ret, _ = evaluate(venv, res.mean, 0, 1.5)
     assert ret > baseline + 1.0  # random actions tumble and crash (−10); the learned mean policy does not
     venv.close()
+
+
+def test_tpa_attenuates_the_rate_loops_d_term_with_throttle():
+    """Betaflight's TPA (default: tpa_mode D, 65 % from 1350 µs): full throttle leaves 35 % of D, P untouched."""
+    from racemj.control.gains import RATE_ROLL, RATE_YAW
+    from racemj.control.pid import KD, KP
+    from racemj.envs.sticks import StickCommander
+    from racemj.sim.simulator import Simulator
+    from racemj.vehicle import load_vehicle
+
+    sim = Simulator(load_vehicle("SY250"))
+    sim.reset((0, 0, 5))
+    kd0, kp0 = sim.gain_rows[RATE_ROLL, KD], sim.gain_rows[RATE_ROLL, KP]
+    c = StickCommander(sim)
+    c.command((0.2, 0, 0, 0), 0.004)  # below the 0.35 breakpoint: no attenuation
+    assert sim.gain_rows[RATE_ROLL, KD] == kd0
+    c.command((1.0, 0, 0, 0), 0.004)
+    assert sim.gain_rows[RATE_ROLL, KD] == pytest.approx(0.35 * kd0, rel=1e-12)
+    assert sim.gain_rows[RATE_ROLL, KP] == kp0 and sim.gain_rows[RATE_YAW, KP] > 0
+    c.command((0.675, 0, 0, 0), 0.004)  # half-way from the breakpoint to full: 1 − 0.65 / 2
+    assert sim.gain_rows[RATE_ROLL, KD] == pytest.approx((1 - 0.325) * kd0, rel=1e-12)

@@ -52,7 +52,10 @@ from ..control.rates import (
     betaflight_actual_array,
     default_rates,
     stick_setpoints_into,
+    tpa_pd_factors,
 )
+from ..control.gains import RATE_PITCH, RATE_ROLL, RATE_YAW
+from ..control.pid import KD, KP
 from ..errors import RacemjError, config_error
 from ..physics.steady import max_steady_speed, throttle_for_thrust
 from ..sim.state import TRACE, ExitStatus, Mode
@@ -131,6 +134,10 @@ class StickCommander:
         self._rates_out = np.zeros(3)
         self._stick = np.zeros(4)
         self.yaw_ref = 0.0
+        # TPA acts on the rate loops' gains as Betaflight's does on its rate PIDs: kept here, scaled per sample
+        self._rate_rows = (RATE_ROLL, RATE_PITCH, RATE_YAW)
+        self._kp0 = sim.gain_rows[list(self._rate_rows), KP].copy()
+        self._kd0 = sim.gain_rows[list(self._rate_rows), KD].copy()
 
     def reset(self, yaw: float) -> None:
         """Start of a run: the angle-mode yaw reference is the present heading ``yaw`` (rad)."""
@@ -142,6 +149,11 @@ class StickCommander:
         s[:] = stick
         stick_setpoints_into(self.rates, s, self._rates_out)
         collective = self.throttle_map.collective(s[0], float(self.sim.S[0]["vbatt"]))
+        f_p, f_d = tpa_pd_factors(float(s[0]), self.rates)  # throttle PID attenuation (D, or P and D)
+        rows = self.sim.gain_rows
+        for i, row in enumerate(self._rate_rows):
+            rows[row, KP] = self._kp0[i] * f_p
+            rows[row, KD] = self._kd0[i] * f_d
         p, q, r = self._rates_out
         if self.mode == "acro":
             cmd = (p, q, r, collective)
