@@ -79,3 +79,51 @@ def test_sweep_pilots_distinct_run_ids():
     ids = [r.run_id for r in runs]
     assert len(set(ids)) == 3 and "plimit" in ids[1] and "poptimal" in ids[2]
     assert expand_runs(["SY250"], ["square"])[0].run_id == ids[0]  # the paper's id is the plain one
+
+
+def test_oblique_brake_factor():
+    from racemj.guidance.laws import oblique_brake_factor
+
+    ref = math.radians(45.0)
+    # a leg along +x into gates turned by α: 1 up to α0 (the flat tracks' 45° entries exactly), cos α / cos α0 beyond
+    assert oblique_brake_factor(0.0, 0.0, 1.0, 0.0, math.radians(45.0), ref) == 1.0
+    assert oblique_brake_factor(0.0, 0.0, 1.0, 0.0, math.radians(-30.0), ref) == 1.0
+    a = math.radians(74.0)
+    assert oblique_brake_factor(0.0, 0.0, 1.0, 0.0, a, ref) == pytest.approx(math.cos(a) / math.cos(ref), rel=1e-12)
+    assert oblique_brake_factor(0.0, 0.0, 1.0, 0.0, math.radians(120.0), ref) == 0.0  # entered from behind
+    assert oblique_brake_factor(0.0, 0.0, 0.0, 0.0, a, ref) == 1.0  # a stacked leg has no top-view direction
+
+
+def test_limit_pilot_oblique_settings_leave_flat_racing_line():
+    # every gate of the flat tracks is entered at exactly 45°: the oblique-gate settings must not move an aim point or
+    # change a turn-entry speed there (the flat tracks' limit-pilot laps were identical before and after, 75 of 75)
+    from dataclasses import replace
+
+    from racemj.guidance.limit import racing_targets
+
+    v = load_vehicle("SY250")
+    p = limit_pilot(v, gains_for(v))
+    plain = replace(p, oblique_entry=0.0, oblique_aim_offset=0.0)
+    for name in ("square", "cross"):
+        t = load_track(name)
+        a1, v1 = racing_targets(t, p, 0.19)
+        a0, v0 = racing_targets(t, plain, 0.19)
+        assert np.array_equal(a1, a0) and np.array_equal(v1, v0)
+    # split_s gates 1, 2, 6, 7 are entered 53-74° off their normals: their aim points move off the inside pole
+    t = load_track("split_s")
+    a1, _ = racing_targets(t, p, 0.19)
+    moved = [i + 1 for i in range(len(a1)) if np.linalg.norm(a1[i, :2] - t.waypoints_W[i, :2]) > 0.3]
+    assert moved == [1, 2, 6, 7]
+
+
+@pytest.mark.parametrize("name", ["SY250", "NSY250"])
+def test_limit_pilot_split_s(name):
+    # the Split-S benchmark (117-147° turns through gates entered up to 74° off their normals, 2.3-2.7 m climbs and
+    # the stacked gates 4/5): before the oblique-gate braking and aim, the vertical braking share and the climb
+    # deceleration, every frame struck gate 2's pole. NSY250: the slowest velocity loop of the 15 seed frames.
+    v = load_vehicle(name)
+    g = gains_for(v)
+    r = fly(v, load_track("split_s"), gains=limit_gains(v, g), pilot=limit_pilot(v, g)).result
+    assert r.status == ExitStatus.COMPLETED and r.gate_misses == 0
+    assert r.peak_current_a <= 1.05 * v.propulsion.esc.current_limit
+    assert r.lap_time_s < 13.08 + 0.5  # the paper pilot's SY250 lap, 13.08 s; measured 12.6 s (SY250), 13.3 s (NSY250)

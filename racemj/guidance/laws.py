@@ -177,3 +177,32 @@ def speed_command_drag(dist_to_target: float, v_entry: float, top_speed: float, 
     a = brake_decel
     v2 = ((a + c * v_entry * v_entry) * math.exp(min(2.0 * c * d, BRAKE_EXPONENT_MAX)) - a) / c
     return min(top_speed, math.sqrt(max(v2, 0.0)))
+
+
+OBLIQUE_TOLERANCE = 1e-6
+"""Slack on ``cos α₀`` in :func:`oblique_brake_factor`, so a gate entered at exactly ``α₀`` (rounding) keeps 1, –."""
+
+
+@njit(cache=True)
+def oblique_brake_factor(x0: float, y0: float, x1: float, y1: float, gate_yaw: float, ref_angle: float) -> float:
+    """Share of the braking deceleration the pilot plans with for a gate entered off its normal, –.
+
+    The leg ``(x0, y0) → (x1, y1)`` (top view) enters the gate at ``α`` = the angle between its direction and the
+    gate's normal ``(cos yaw, sin yaw)``. Seen along the flight line the opening is ``W cos α`` wide and both the
+    leg in and the leg out pass the pole on the inside of the turn at ``(W/2 + r_pole) cos α``, so the overshoot the
+    velocity loop's lag leaves at the turn (it grows with the deceleration braked at) must shrink in proportion:
+
+        f = min(1, cos α / cos α₀),   α₀ = ``ref_angle``,
+
+    1 up to ``α₀`` (45°: the bisector gate of a 90° turn) and towards 0 for a gate entered edge-on.
+    """
+    dx = x1 - x0
+    dy = y1 - y0
+    d = math.sqrt(dx * dx + dy * dy)
+    if d <= 1e-9:
+        return 1.0
+    c = (dx * math.cos(gate_yaw) + dy * math.sin(gate_yaw)) / d
+    c_ref = math.cos(ref_angle)
+    if c >= c_ref - OBLIQUE_TOLERANCE:
+        return 1.0
+    return max(c, 0.0) / c_ref

@@ -32,6 +32,26 @@ The racing line (:func:`racing_targets`): the pilot aims not at a gate's centre 
 towards the inside of the turn that follows (as far as the opening allows with the drone's radius and
 ``gate_clearance`` to the poles), switches at the gate-plane crossing, and enters each turn at the speed
 whose swing-wide ``R (1 − cos Δψ)``, ``R = v²/a_lat``, stays within ``turn_excursion`` plus the aim offset.
+
+Gates entered far off their normals, altitude changes (``split_s``; none of it touches the five flat tracks, whose
+bisector gates of 90° turns are entered at exactly 45° and which have no climbs: their laps are unchanged):
+
+* **oblique gates** (entered more than :data:`OBLIQUE_ENTRY` = 45° off the normal; ``split_s`` gates 1, 2, 6, 7 at
+  59°, 64°, 53°, 74°): seen along the flight line the opening is only ``W cos α`` wide and the legs in and out
+  both pass the pole on the inside of the turn at ``(W/2 + r_pole) cos α`` (0.35 m at gate 7, 0.11 m left beside a
+  0.19 m drone). The pilot aims :data:`OBLIQUE_AIM_OFFSET` from the centre away from that pole instead of towards
+  it, and brakes for such a gate at ``cos α / cos 45°`` of its deceleration
+  (:func:`racemj.guidance.laws.oblique_brake_factor`): the velocity loop's lag carries the drone into the turn by
+  an amount that grows with the deceleration it brakes at, and the turn-around past the inside pole was what every
+  frame struck (gate 2) before.
+* **altitude-changing legs**: braking there at :data:`VERTICAL_BRAKE` of the deceleration, since the altitude hold
+  takes part of the thrust the tilt limit leaves; and the altitude reference ends a climb at
+  :data:`CLIMB_DECEL_G` · g, since a climb stopped at once (2–3 m/s) makes the altitude hold ask about ``−g``, which
+  takes the collective, and with it the attitude authority, to nothing (the drone tumbled after gates 4 and 1).
+
+These four settings were tuned on the 15 seed frames on ``split_s`` and the result is sensitive to them: with the
+aim offset at 0.35 or 0.45 m instead of 0.4 m, with 0.75 instead of 0.7 as the vertical share, or with 0.4 g as the
+climb deceleration, one frame of the 15 (NSY250 or SY250) still crashes.
 """
 
 from __future__ import annotations
@@ -42,7 +62,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..conventions import AIR_DENSITY, GRAVITY
-from .laws import turn_entry_speed, wrap_angle
+from .laws import oblique_brake_factor, turn_entry_speed, wrap_angle
 from .params import PilotParams
 
 LIMIT_SOC = 0.5
@@ -59,6 +79,16 @@ GATE_CLEARANCE = 0.9
 """Clearance between the drone's edge and a pole when the limit pilot aims inside an opening, m."""
 LIMIT_TILT_CAP = math.radians(70.0)
 """Largest tilt limit the limit pilot's run is given, rad (the ZYX attitude map degrades towards 90°)."""
+OBLIQUE_ENTRY = math.radians(45.0)
+"""Entry angle off a gate's normal beyond which the limit pilot brakes more gently and aims away from the inside
+pole, rad: the bisector gate of a 90° turn (every gate of the flat tracks) is entered at exactly 45°."""
+OBLIQUE_AIM_OFFSET = 0.4
+"""How far the limit pilot aims from the centre of a gate entered beyond :data:`OBLIQUE_ENTRY`, away from its
+inside pole, m."""
+VERTICAL_BRAKE = 0.7
+"""Share of its braking deceleration the limit pilot plans with on a leg that changes altitude, –."""
+CLIMB_DECEL_G = 0.5
+"""Vertical deceleration at the top of a climb the limit pilot's altitude reference plans with, in g."""
 FULL_OFFSET_TURN = math.radians(45.0)
 """Turn at a gate from which the aim point sits at the full offset inside the opening (less: proportionally), rad."""
 
@@ -152,7 +182,8 @@ def limit_pilot(vehicle, gains, *, soc: float = LIMIT_SOC, margin: float = LIMIT
                        min_turn_speed=min(MIN_TURN_SPEED, top), yaw_rate_limit=BETAFLIGHT_MAX_RATE,
                        velocity_gain=velocity_gain, brake_drag=0.0, racing_line=1.0,
                        gate_clearance=GATE_CLEARANCE, brake_lead=1.0 / velocity_gain,
-                       tilt_present_heading=1.0)
+                       tilt_present_heading=1.0, climb_decel=CLIMB_DECEL_G * GRAVITY, oblique_entry=OBLIQUE_ENTRY,
+                       vertical_brake=VERTICAL_BRAKE, oblique_aim_offset=OBLIQUE_AIM_OFFSET)
 
 
 def _leg_directions(track, points: np.ndarray) -> np.ndarray:
@@ -196,8 +227,14 @@ def racing_targets(track, params: PilotParams, drone_radius: float) -> tuple[np.
         gate = track.gate_at(i)
         if gate is None or stacked[i] > 0.5:
             continue
-        room = max(0.5 * gate.width - drone_radius - params.gate_clearance, 0.0)
-        e = math.copysign(room * min(1.0, abs(turns[i]) / FULL_OFFSET_TURN), turns[i])
+        j = (i - 1) % len(wps)
+        if params.oblique_entry > 0.0 and params.oblique_aim_offset > 0.0 and oblique_brake_factor(
+                wps[j, 0], wps[j, 1], wps[i, 0], wps[i, 1], gate.yaw, params.oblique_entry) < 1.0:
+            # entered far off its normal: both legs pass the inside pole close; aim away from it
+            e = -math.copysign(min(params.oblique_aim_offset, 0.5 * gate.width - drone_radius), turns[i])
+        else:
+            room = max(0.5 * gate.width - drone_radius - params.gate_clearance, 0.0)
+            e = math.copysign(room * min(1.0, abs(turns[i]) / FULL_OFFSET_TURN), turns[i])
         offsets[i] = e
         aim[i] = wps[i] + e * gate.left_W
     turns = _turns(track, aim)

@@ -24,8 +24,9 @@ DEFAULT_PILOT_FILE = Path(__file__).resolve().parent / "default_pilot.yaml"
 # Slots of PilotParams.as_array(), in field order.
 (P_SWITCH_RADIUS, P_TOP_SPEED, P_ACCEL, P_BRAKE_DECEL, P_LATERAL_ACCEL_LIMIT, P_TURN_EXCURSION,
  P_MIN_TURN_SPEED, P_YAW_RATE_LIMIT, P_VELOCITY_GAIN, P_BRAKE_DRAG, P_RACING_LINE, P_GATE_CLEARANCE,
- P_BRAKE_LEAD, P_TILT_PRESENT_HEADING) = range(14)
-P_SIZE = 14
+ P_BRAKE_LEAD, P_TILT_PRESENT_HEADING, P_CLIMB_DECEL, P_OBLIQUE_ENTRY, P_VERTICAL_BRAKE,
+ P_OBLIQUE_AIM_OFFSET) = range(18)
+P_SIZE = 18
 
 
 @dataclass(frozen=True)
@@ -60,6 +61,23 @@ class PilotParams:
         tilt_present_heading: 1: the cascade turns the desired acceleration into roll and pitch about the drone's
             present heading, so a nose that lags its reference (the yaw axis is the slowest) does not turn the thrust
             away from where the pilot wants to go; 0: about the commanded heading (the paper's cascade).
+        climb_decel: vertical deceleration the altitude reference plans with at the top of a climb, m/s²: on a climb
+            the reference rises no faster than ``√(2 a (z_target − z_ref))``, so the climb ends gently instead of at
+            once (the altitude hold then asks ``−k_d ż``, about ``−g`` after a 2–3 m/s climb, the collective and with
+            it the attitude authority drop to nothing, and the drone tumbles); 0: no limit (the paper's pilot).
+            Flat tracks and descents are not affected.
+        oblique_entry: entry angle ``α₀`` (between the flight line into a gate and the gate's normal) beyond which
+            the pilot brakes more gently for the gate and aims away from its inside pole, rad: an opening entered at
+            ``α`` is ``W cos α`` wide seen along the flight line, and both the leg in and the leg out pass the pole on
+            the inside of the turn at only ``(W/2 + r_pole) cos α``, so the planned braking deceleration (whose
+            velocity-loop lag sets how far the drone overshoots into the turn) is scaled by ``cos α / cos α₀``
+            (:func:`racemj.guidance.laws.oblique_brake_factor`); 0: never (the paper's pilot). 45° leaves the
+            bisector gates of 90° turns (the flat tracks) as they were.
+        vertical_brake: share of the braking deceleration the pilot plans with on a leg that changes altitude (by
+            more than :data:`racemj.guidance.pilot.CLIMB_LEG_M`), –: there the altitude hold takes part of the thrust
+            the tilt limit leaves, so less is left to brake with; 0: the full deceleration (the paper's pilot).
+        oblique_aim_offset: with ``racing_line``, how far the aim point of a gate entered beyond ``oblique_entry``
+            moves from the centre away from the inside pole (towards the outside of the turn), m; 0: none.
     """
 
     switch_radius: float
@@ -76,6 +94,10 @@ class PilotParams:
     gate_clearance: float = 0.25
     brake_lead: float = 0.0
     tilt_present_heading: float = 0.0
+    climb_decel: float = 0.0
+    oblique_entry: float = 0.0
+    vertical_brake: float = 0.0
+    oblique_aim_offset: float = 0.0
 
     def __post_init__(self) -> None:
         validate_pilot({f.name: getattr(self, f.name) for f in fields(self)}, None)
@@ -101,10 +123,16 @@ _YAML_KEYS = {
     "gate_clearance_m": ("gate_clearance", 1.0),
     "brake_lead_s": ("brake_lead", 1.0),
     "tilt_present_heading": ("tilt_present_heading", 1.0),
+    "climb_decel_m_s2": ("climb_decel", 1.0),
+    "oblique_entry_deg": ("oblique_entry", DEG),
+    "vertical_brake": ("vertical_brake", 1.0),
+    "oblique_aim_offset_m": ("oblique_aim_offset", 1.0),
 }
-_NONNEG_FIELDS = ("brake_drag", "racing_line", "gate_clearance", "brake_lead", "tilt_present_heading")
+_NONNEG_FIELDS = ("brake_drag", "racing_line", "gate_clearance", "brake_lead", "tilt_present_heading",
+                  "climb_decel", "oblique_entry", "vertical_brake", "oblique_aim_offset")
 """Fields that may be 0 (every other one must be > 0)."""
-_OPTIONAL_KEYS = ("brake_drag_per_m", "racing_line", "gate_clearance_m", "brake_lead_s", "tilt_present_heading")
+_OPTIONAL_KEYS = ("brake_drag_per_m", "racing_line", "gate_clearance_m", "brake_lead_s", "tilt_present_heading",
+                  "climb_decel_m_s2", "oblique_entry_deg", "vertical_brake", "oblique_aim_offset_m")
 """Keys a pilot file may leave out even in the shipped default file (their dataclass defaults: the paper's pilot)."""
 _KEY_OF_FIELD = {f: k for k, (f, _) in _YAML_KEYS.items()}
 
@@ -129,6 +157,10 @@ def validate_pilot(values: dict[str, float], source: Any) -> None:
         raise err("racing_line", "0 (straight at the gate centres) or 1 (racing line)")
     if values.get("tilt_present_heading", 0.0) not in (0.0, 1.0):
         raise err("tilt_present_heading", "0 (tilt about the commanded heading) or 1 (about the present heading)")
+    if values.get("vertical_brake", 0.0) > 1.0:
+        raise err("vertical_brake", "a share in [0, 1]")
+    if values.get("oblique_entry", 0.0) >= 0.5 * math.pi:
+        raise err("oblique_entry", "an angle in [0, 90) deg")
     if values["min_turn_speed"] > values["top_speed"]:
         raise err("min_turn_speed", f"at most top_speed_m_s = {values['top_speed']}")
 

@@ -9,10 +9,13 @@ One call of :func:`pilot_update` per control tick:
 2. **Nose** (eq 9): ``ψ_ref`` slews towards ``atan2(y_t − y, x_t − x)`` at ``yaw_rate_limit``.
 3. **Throttle**: the speed command follows the braking profile
    ``min(v_top, √(v_turn[target]² + 2 a_brake (d − r_switch)))`` — the turn-entry speed is
-   reached where eq 8 switches — and rises at most at ``accel``.
+   reached where eq 8 switches — and rises at most at ``accel``. With ``oblique_entry`` a gate entered far off
+   its normal is braked for more gently (:func:`racemj.guidance.laws.oblique_brake_factor`), with
+   ``vertical_brake`` a leg that changes altitude too.
 4. **Velocity**: the horizontal velocity command points straight at the target.
 5. **Altitude**: ``z_ref`` moves linearly from the previous waypoint's altitude to the
-   target's over the first ``Z_LEAD`` of the leg (the waypoint altitude on flat tracks); a stacked gate
+   target's over the first ``Z_LEAD`` of the leg (the waypoint altitude on flat tracks), on a climb no faster
+   than ``√(2 climb_decel (z_target − z_ref))`` where ``climb_decel`` > 0; a stacked gate
    (over or under the last) is approached only once at its height.
 
 ``out`` holds the command and is the pilot's memory (ψ_ref and speed from the last tick):
@@ -34,6 +37,7 @@ from .laws import (
     CROSS_OPENING,
     gate_crossing,
     heading_to,
+    oblique_brake_factor,
     reached_waypoint,
     reached_waypoint_3d,
     slew_angle,
@@ -46,8 +50,11 @@ from .params import (
     P_BRAKE_DECEL,
     P_BRAKE_LEAD,
     P_BRAKE_DRAG,
+    P_CLIMB_DECEL,
+    P_OBLIQUE_ENTRY,
     P_SWITCH_RADIUS,
     P_TOP_SPEED,
+    P_VERTICAL_BRAKE,
     P_YAW_RATE_LIMIT,
     PilotParams,
 )
@@ -67,6 +74,8 @@ Z_LEAD = 0.6
 at the gate's height before it reaches the gate (so it meets no bar); flat tracks are not affected."""
 STACK_HOLD_M = 2.0
 """How far back on its approach side the pilot holds before a stacked gate until at its height, m."""
+CLIMB_LEG_M = 0.3
+"""Altitude change of a leg above which ``vertical_brake`` applies, m."""
 STACK_ALIGN = 0.25
 """Altitude error, as a share of the stacked gate's opening height, below which the pilot goes for it, –."""
 
@@ -178,11 +187,18 @@ def pilot_step(px: float, py: float, pz: float, prev_px: float, prev_py: float, 
     # the turn starts where eq 8 switches, switch_radius before the waypoint: brake for that point (brake_lead
     # seconds of flight earlier, for the velocity loop's lag)
     d_brake = dist - params[P_SWITCH_RADIUS] - params[P_BRAKE_LEAD] * out[OUT_SPEED]
+    prev = (target - 1 + n) % n
+    brake_decel = params[P_BRAKE_DECEL]
+    if params[P_OBLIQUE_ENTRY] > 0.0 and gates[target, GATE_HAS] > 0.5:
+        # a gate entered far off its normal: brake more gently (less overshoot into the turn past its inside pole)
+        brake_decel *= oblique_brake_factor(waypoints[prev, 0], waypoints[prev, 1], waypoints[target, 0],
+                                            waypoints[target, 1], gates[target, GATE_YAW], params[P_OBLIQUE_ENTRY])
+    if params[P_VERTICAL_BRAKE] > 0.0 and abs(waypoints[target, 2] - waypoints[prev, 2]) > CLIMB_LEG_M:
+        brake_decel *= params[P_VERTICAL_BRAKE]  # the altitude hold takes part of the thrust on this leg
     if params[P_BRAKE_DRAG] > 0.0:
-        v_profile = speed_command_drag(d_brake, v_entry, params[P_TOP_SPEED], params[P_BRAKE_DECEL],
-                                       params[P_BRAKE_DRAG])
+        v_profile = speed_command_drag(d_brake, v_entry, params[P_TOP_SPEED], brake_decel, params[P_BRAKE_DRAG])
     else:
-        v_profile = speed_command(d_brake, v_entry, params[P_TOP_SPEED], params[P_BRAKE_DECEL])
+        v_profile = speed_command(d_brake, v_entry, params[P_TOP_SPEED], brake_decel)
     speed = min(v_profile, out[OUT_SPEED] + params[P_ACCEL] * dt)
     out[OUT_SPEED] = speed
     if dist > 0.0:
@@ -192,13 +208,17 @@ def pilot_step(px: float, py: float, pz: float, prev_px: float, prev_py: float, 
         out[OUT_VX] = 0.0
         out[OUT_VY] = 0.0
 
-    prev = (target - 1 + n) % n
     lx = tx - waypoints[prev, 0]
     ly = ty - waypoints[prev, 1]
     leg = math.sqrt(lx * lx + ly * ly)
     frac = min(1.0, max(0.0, 1.0 - dist / leg)) if leg > 1e-9 else 1.0  # a stacked leg: straight to its altitude
     frac = min(1.0, frac / Z_LEAD)  # at the target's altitude before the gate, not just at it
-    out[OUT_Z_REF] = waypoints[prev, 2] + frac * (waypoints[target, 2] - waypoints[prev, 2])
+    z_ref = waypoints[prev, 2] + frac * (waypoints[target, 2] - waypoints[prev, 2])
+    if params[P_CLIMB_DECEL] > 0.0 and z_ref > out[OUT_Z_REF]:
+        # climbing: the reference slows down towards the target's altitude at climb_decel
+        room = max(waypoints[target, 2] - out[OUT_Z_REF], 0.0)
+        z_ref = min(z_ref, out[OUT_Z_REF] + math.sqrt(2.0 * params[P_CLIMB_DECEL] * room) * dt)
+    out[OUT_Z_REF] = z_ref
     out[OUT_DIST] = dist
     out[OUT_EVENT] = event
     return target
