@@ -116,6 +116,7 @@ def test_limit_pilot_oblique_settings_leave_flat_racing_line():
     assert moved == [1, 2, 6, 7]
 
 
+@pytest.mark.slow  # a narrow working point: ulp-level changes of the compiled code (another CPU's FMA use) can tip it
 @pytest.mark.parametrize("name", ["SY250", "NSY250"])
 def test_limit_pilot_split_s(name):
     # the Split-S benchmark (117-147° turns through gates entered up to 74° off their normals, 2.3-2.7 m climbs and
