@@ -216,7 +216,9 @@ def expand_runs(airframes: Sequence[str], tracks: Sequence[str], laps: int = 1, 
             raise RacemjError(f"--airframes: two different airframe files are both named {label!r}; "
                               "give each its own `name:`")
         frames.append((str(path), label, h))
-    shipped = set(track_names())
+    from ..tracks.track import benchmark_track_names
+
+    shipped = set(track_names()) | set(benchmark_track_names())  # shipped tracks go by their name
     circuits = []
     for item in track_items:
         track = load_track(item)  # unknown → error listing the known tracks
