@@ -1,7 +1,7 @@
 """Flight-control building blocks: PID, allocation/mixer, attitude helpers, cascade gains, Betaflight rates.
 
 Pure numpy/numba, no mujoco import. Hot functions (``pid_step``, ``mix``, the attitude helpers)
-are ``numba.njit(cache=True)`` on float64 scalars and preallocated arrays, for the compiled
+are compiled with :func:`racemj.jit.hot` (numba, cached, no reference counting) on float64 scalars and preallocated arrays, for the compiled
 simulator loop. Frames, units and motor numbering follow :mod:`racemj.conventions`.
 """
 

@@ -20,10 +20,10 @@ joints.
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 
 from ..errors import config_error
+from ..jit import hot
 
 MAX_CONDITION = 1e8
 """Largest accepted condition number of B; above it the frame cannot be controlled on all axes."""
@@ -79,7 +79,7 @@ def hover_thrusts(M: np.ndarray, weight: float) -> np.ndarray:
     return np.asarray(M)[:, 0] * weight
 
 
-@numba.njit(cache=True)
+@hot
 def _max_scale(M, ax, ay, az, dx, dy, dz, t_min, t_max):
     """Largest s in [0, 1] such that some collective c keeps every motor within [t_min, t_max].
 
@@ -108,7 +108,7 @@ def _max_scale(M, ax, ay, az, dx, dy, dz, t_min, t_max):
     return max(s, 0.0)
 
 
-@numba.njit(cache=True)
+@hot
 def mix(wrench_cmd: np.ndarray, mixer: np.ndarray, t_min: float, t_max: float, out: np.ndarray) -> bool:
     """Per-motor thrusts for a commanded wrench with prioritised saturation; True if anything gave way.
 

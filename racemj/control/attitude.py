@@ -17,17 +17,17 @@ from __future__ import annotations
 
 import math
 
-import numba
 import numpy as np
 
 from ..conventions import GRAVITY
+from ..jit import hot
 from .pid import pid_step_angle
 
 _MIN_VERTICAL_ACCEL = 1e-3 * GRAVITY
 """Floor on the vertical specific force, m/s²: thrust cannot pull down, so a dive command is cut here."""
 
 
-@numba.njit(cache=True)
+@hot
 def quat_to_rotmat(q: np.ndarray, out: np.ndarray) -> None:
     """Write ``R_WB`` (3, 3) for the unit quaternion ``q = [w, x, y, z]`` (normalised here) into ``out``."""
     n = math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
@@ -46,7 +46,7 @@ def quat_to_rotmat(q: np.ndarray, out: np.ndarray) -> None:
     out[2, 2] = 1.0 - 2.0 * (x * x + y * y)
 
 
-@numba.njit(cache=True)
+@hot
 def quat_to_rpy(q: np.ndarray) -> tuple[float, float, float]:
     """ZYX Euler angles ``(roll, pitch, yaw)``, rad, of ``q = [w, x, y, z]``; pitch in [−π/2, π/2].
 
@@ -64,7 +64,7 @@ def quat_to_rpy(q: np.ndarray) -> tuple[float, float, float]:
     return roll, pitch, yaw
 
 
-@numba.njit(cache=True)
+@hot
 def rpy_to_quat(roll: float, pitch: float, yaw: float, out: np.ndarray) -> None:
     """Write ``q = qz(yaw) ⊗ qy(pitch) ⊗ qx(roll)`` ([w, x, y, z], w ≥ 0) into ``out`` (4,)."""
     cr = math.cos(0.5 * roll)
@@ -89,7 +89,7 @@ def tilt_acceleration_limit(max_tilt: float) -> float:
     return GRAVITY * math.tan(max_tilt)
 
 
-@numba.njit(cache=True)
+@hot
 def thrust_vector_to_attitude(a_des_W: np.ndarray, yaw_ref: float, max_tilt: float) -> tuple[float, float, float]:
     """Map a desired acceleration to ``(roll_ref, pitch_ref, collective_accel)`` at heading ``yaw_ref``.
 
@@ -126,7 +126,7 @@ def thrust_vector_to_attitude(a_des_W: np.ndarray, yaw_ref: float, max_tilt: flo
     return roll, pitch, f
 
 
-@numba.njit(cache=True)
+@hot
 def euler_rates_to_body_rates(roll: float, pitch: float, droll: float, dpitch: float,
                               dyaw: float) -> tuple[float, float, float]:
     """Body rates ``(p, q, r)`` (rad/s) from ZYX Euler-angle rates (rad/s) at the given roll and pitch::
@@ -145,7 +145,7 @@ def euler_rates_to_body_rates(roll: float, pitch: float, droll: float, dpitch: f
     return p, q, r
 
 
-@numba.njit(cache=True)
+@hot
 def attitude_error_rates(q: np.ndarray, roll_ref: float, pitch_ref: float, yaw_ref: float,
                          gains: np.ndarray, state: np.ndarray, dt: float, out: np.ndarray) -> None:
     """One attitude-loop tick: body-rate commands (rad/s) that drive ``q`` to the reference angles.
@@ -174,7 +174,7 @@ def attitude_error_rates(q: np.ndarray, roll_ref: float, pitch_ref: float, yaw_r
 
 # --- geometric (quaternion) attitude control: the trajectory tracker's path, valid at any tilt -------------------
 
-@numba.njit(cache=True)
+@hot
 def quat_multiply(a: np.ndarray, b: np.ndarray, out: np.ndarray) -> None:
     """Hamilton product ``out = a ⊗ b`` of quaternions ``[w, x, y, z]`` (``out`` may not alias ``a`` or ``b``)."""
     out[0] = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3]
@@ -183,7 +183,7 @@ def quat_multiply(a: np.ndarray, b: np.ndarray, out: np.ndarray) -> None:
     out[3] = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]
 
 
-@numba.njit(cache=True)
+@hot
 def body_z_W(q: np.ndarray) -> tuple[float, float, float]:
     """The body z axis (thrust direction) in W of ``q = [w, x, y, z]`` (normalised here): third column of ``R_WB``."""
     n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]
@@ -194,7 +194,7 @@ def body_z_W(q: np.ndarray) -> tuple[float, float, float]:
     return 2.0 * (x * z + w * y) / n2, 2.0 * (y * z - w * x) / n2, (w * w - x * x - y * y + z * z) / n2
 
 
-@numba.njit(cache=True)
+@hot
 def tilt_corrected_attitude(q_ref: np.ndarray, zx: float, zy: float, zz: float, out: np.ndarray) -> None:
     """``q_des = q_c ⊗ q_ref``: the reference attitude turned by the smallest rotation ``q_c`` (about an axis in W)
     that carries its body z axis onto the unit vector ``z_des = (zx, zy, zz)`` (W).
@@ -232,7 +232,7 @@ def tilt_corrected_attitude(q_ref: np.ndarray, zx: float, zy: float, zz: float, 
         out[i] /= m
 
 
-@numba.njit(cache=True)
+@hot
 def reduced_attitude_error(q: np.ndarray, q_des: np.ndarray) -> tuple[float, float, float, float]:
     """Tilt-prioritised attitude error of ``q`` to ``q_des`` (both ``q_WB``), in the body frame B.
 
@@ -274,7 +274,7 @@ def reduced_attitude_error(q: np.ndarray, q_des: np.ndarray) -> tuple[float, flo
     return ex, ey, ez, tilt
 
 
-@numba.njit(cache=True)
+@hot
 def rotate_into_body(q: np.ndarray, q_des: np.ndarray, vx: float, vy: float, vz: float) -> tuple[float, float, float]:
     """A vector given in the desired body frame (``q_des``) seen in the present body frame (``q``):
     ``R(q)ᵀ R(q_des) v`` — the reference's body rates fed forward in the axes the rate loop measures."""
@@ -283,7 +283,7 @@ def rotate_into_body(q: np.ndarray, q_des: np.ndarray, vx: float, vy: float, vz:
     return _rotate(q[0], -q[1], -q[2], -q[3], wx, wy, wz)
 
 
-@numba.njit(cache=True)
+@hot
 def _rotate(w: float, x: float, y: float, z: float, vx: float, vy: float, vz: float) -> tuple[float, float, float]:
     n2 = w * w + x * x + y * y + z * z
     # v + 2 u × (u × v + w v) / n2 for q = [w, u]

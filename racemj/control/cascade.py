@@ -23,8 +23,7 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
-
+from ..jit import hot
 from ..physics.steady import max_steady_speed, throttle_for_thrust
 from .allocation import mix
 from ..conventions import GRAVITY
@@ -50,7 +49,7 @@ EFFECTIVENESS_MIN = 0.2
 """Floor of the inflow effectiveness the inversion divides by (a windmilling rotor would divide by ~0)."""
 
 
-@njit(cache=True)
+@hot
 def due(k: int, n: int) -> bool:
     """True when a loop with divider ``n`` runs at step ``k`` (``k % n == 0``), without the integer division for
     the common 1 kHz and 500 Hz loops (a 64-bit division costs tens of cycles, several times per step)."""
@@ -61,7 +60,7 @@ def due(k: int, n: int) -> bool:
     return k % n == 0
 
 
-@njit(cache=True)
+@hot
 def thrust_effectiveness(p, s, omega: float, j: int) -> float:
     """Thrust of rotor ``j`` in the last step over its static thrust ``k_T Ω²`` at speed ``omega``, –.
 
@@ -74,7 +73,7 @@ def thrust_effectiveness(p, s, omega: float, j: int) -> float:
     return min(max(eff, EFFECTIVENESS_MIN), 2.0)
 
 
-@njit(cache=True)
+@hot
 def thrust_limits(p, s, qvel) -> tuple[float, float]:
     """Per-rotor thrust the mixer may command, ``(t_min, t_max)`` in N, at today's pack voltage.
 
@@ -90,7 +89,7 @@ def thrust_limits(p, s, qvel) -> tuple[float, float]:
     return p.k_t * eff * w_min * w_min, p.k_t * eff * w_max * w_max
 
 
-@njit(cache=True)
+@hot
 def thrusts_to_throttles(p, s, qvel) -> None:
     """``s.throttle`` from ``s.thrust_cmd``: static thrust through the inflow effectiveness, then the
     steady motor model inverted at the present pack voltage, clipped to [0, 1]."""
@@ -101,7 +100,7 @@ def thrusts_to_throttles(p, s, qvel) -> None:
         s.throttle[j] = min(max(u, 0.0), 1.0)
 
 
-@njit(cache=True)
+@hot
 def com_xy(p, qpos) -> tuple[float, float]:
     """World x, y of the centre of mass, m: frame origin + R(q)·com_B (first two rows of R)."""
     n = math.sqrt(qpos[3] ** 2 + qpos[4] ** 2 + qpos[5] ** 2 + qpos[6] ** 2)
@@ -115,7 +114,7 @@ def com_xy(p, qpos) -> tuple[float, float]:
     return cx, cy
 
 
-@njit(cache=True)
+@hot
 def cascade_tick(k: int, p, s, cmd, mode: int, qpos, qvel, gains, pid, mixer) -> None:
     """The cascade at physics step ``k``: writes ``s``'s references, wrench, thrust commands and throttles.
 
@@ -192,12 +191,12 @@ def cascade_tick(k: int, p, s, cmd, mode: int, qpos, qvel, gains, pid, mixer) ->
         thrusts_to_throttles(p, s, qvel)
 
 
-@njit(cache=True)
+@hot
 def _clip(x: float, lo: float, hi: float) -> float:
     return min(max(x, lo), hi)
 
 
-@njit(cache=True)
+@hot
 def geometric_attitude_tick(p, s, qpos, gains) -> None:
     """The trajectory tracker's attitude loop (quaternions, valid at any tilt): writes ``s.rate_ref``,
     ``s.wrench[0]`` and, for the trace, ``s.att_ref`` (ZYX angles of the desired attitude).

@@ -38,10 +38,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-import numba
 import numpy as np
 
 from ..errors import config_error
+from ..jit import hot
 
 # Gains row indices.
 KP = 0
@@ -132,20 +132,20 @@ def new_pid_state(n_loops: int | None = None) -> np.ndarray:
     return np.zeros(PID_STATE_SIZE if n_loops is None else (n_loops, PID_STATE_SIZE))
 
 
-@numba.njit(cache=True)
+@hot
 def wrap_angle(x: float) -> float:
     """Wrap an angle to [−π, π), rad."""
     return (x + math.pi) % (2.0 * math.pi) - math.pi
 
 
-@numba.njit(cache=True)
+@hot
 def pid_reset(state: np.ndarray) -> None:
     """Zero a PID state row in place (integral, derivative filter, history)."""
     for i in range(PID_STATE_SIZE):
         state[i] = 0.0
 
 
-@numba.njit(cache=True)
+@hot
 def _pid_core(gains, state, error, d_signal, wrap, dt):
     """One PID step given the error and the signal to differentiate; see the module docstring."""
     if state[INIT] == 0.0:
@@ -190,7 +190,7 @@ def _pid_core(gains, state, error, d_signal, wrap, dt):
     return min(max(p_term + i_new + d_term, lo), hi)
 
 
-@numba.njit(cache=True)
+@hot
 def pid_step(gains: np.ndarray, state: np.ndarray, setpoint: float, measurement: float, dt: float) -> float:
     """Advance one PID by ``dt`` (s) and return the saturated output ``u``.
 
@@ -205,7 +205,7 @@ def pid_step(gains: np.ndarray, state: np.ndarray, setpoint: float, measurement:
     return _pid_core(gains, state, error, d_signal, False, dt)
 
 
-@numba.njit(cache=True)
+@hot
 def pid_step_angle(gains: np.ndarray, state: np.ndarray, setpoint: float, measurement: float, dt: float) -> float:
     """:func:`pid_step` for angles (rad): the error and the derivative increments are wrapped to [−π, π)."""
     error = wrap_angle(setpoint - measurement)

@@ -45,11 +45,11 @@ from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
 
-import numba
 import numpy as np
 
 from ..conventions import DEG
 from ..errors import config_error
+from ..jit import hot
 from ..yamlio import check_keys, load_yaml
 
 SETPOINT_RATE_LIMIT_DPS = 1998.0
@@ -100,7 +100,7 @@ _INT_RANGES = {
 # ------------------------------------------------------------------------------------------ rates
 
 
-@numba.njit(cache=True)
+@hot
 def betaflight_actual(stick: float, center_dps: float, max_dps: float, expo: float) -> float:
     """Betaflight "actual" rates: stick deflection → rate setpoint, °/s (``fc/rc.c`` applyActualRates).
 
@@ -268,7 +268,7 @@ def default_rates() -> RatesProfile:
 # ----------------------------------------------------------------------------------- stick → rates
 
 
-@numba.njit(cache=True)
+@hot
 def stick_setpoints_into(params: np.ndarray, stick: np.ndarray, out: np.ndarray) -> None:
     """Body-rate setpoints (p, q, r) in our FLU body frame, rad/s, from one stick sample (compiled).
 
@@ -319,7 +319,7 @@ def betaflight_mixer_body(props_out: bool = False) -> np.ndarray:
     return m
 
 
-@numba.njit(cache=True)
+@hot
 def apply_airmode(motor_mix: np.ndarray, throttle: float, airmode: bool, out: np.ndarray) -> float:
     """Betaflight's mix adjustment (legacy ``mixer_type``): normalised motor outputs in [0, 1].
 
@@ -367,7 +367,7 @@ def apply_airmode(motor_mix: np.ndarray, throttle: float, airmode: bool, out: np
     return thr
 
 
-@numba.njit(cache=True)
+@hot
 def digital_idle(output: float, idle: float) -> float:
     """Motor command with the digital-idle floor: ``idle + (1 − idle)·output`` (``flight/mixer.c``).
 
@@ -381,7 +381,7 @@ def digital_idle(output: float, idle: float) -> float:
     return idle + (1.0 - idle) * output
 
 
-@numba.njit(cache=True)
+@hot
 def betaflight_mix(mixer_B: np.ndarray, throttle: float, roll: float, pitch: float, yaw: float,
                    params: np.ndarray, out: np.ndarray) -> float:
     """Betaflight's whole motor path on our body axes: mix → airmode → digital idle (compiled, no allocation).
@@ -410,7 +410,7 @@ def betaflight_mix(mixer_B: np.ndarray, throttle: float, roll: float, pitch: flo
 # -------------------------------------------------------------------------------------------- TPA
 
 
-@numba.njit(cache=True)
+@hot
 def tpa_factor(throttle: float, rate_pct: float, breakpoint_us: float) -> float:
     """Betaflight's throttle PID attenuation factor (``flight/pid.c`` pidUpdateTpaFactor), in [1 − rate, 1].
 
@@ -434,7 +434,7 @@ def tpa_factor(throttle: float, rate_pct: float, breakpoint_us: float) -> float:
     return 1.0 - rate_pct / 100.0 * (t - b) / (1.0 - b)
 
 
-@numba.njit(cache=True)
+@hot
 def tpa_pd_factors(throttle: float, params: np.ndarray) -> tuple:
     """(P factor, D factor) of TPA for the packed profile: D always, P only in ``tpa_mode`` PD."""
     f = tpa_factor(throttle, params[R_TPA_RATE], params[R_TPA_BREAKPOINT])

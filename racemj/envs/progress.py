@@ -21,9 +21,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from ..guidance.laws import CROSS_NONE, CROSS_OPENING, gate_crossing
+from ..jit import hot
 from ..tracks.track import GATE_CX, GATE_CY, GATE_CZ, GATE_HAS, GATE_HEIGHT, GATE_WIDTH, GATE_YAW, Track
 
 PR_TARGET = 0    # 0-based index of the waypoint to pass next
@@ -37,7 +37,7 @@ EVENT_PASSED = 1
 EVENT_MISS = 2
 
 
-@njit(cache=True)
+@hot
 def update_progress(x0: float, y0: float, z0: float, x1: float, y1: float, z1: float,
                     waypoints: np.ndarray, gates: np.ndarray, reach_radius: float, state: np.ndarray) -> int:
     """Advance ``state`` for the move ``p0 → p1`` (m, W) of one control period; returns the EVENT_* code.
@@ -74,7 +74,7 @@ def update_progress(x0: float, y0: float, z0: float, x1: float, y1: float, z1: f
     return event
 
 
-@njit(cache=True)
+@hot
 def distance_to_target(x: float, y: float, z: float, waypoints: np.ndarray, state: np.ndarray) -> float:
     """Distance from ``(x, y, z)`` to the centre of the target waypoint, m."""
     k = int(state[PR_TARGET])

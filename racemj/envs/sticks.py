@@ -40,7 +40,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from ..control.rates import (
     BF_AXIS_SIGN_B,
@@ -57,6 +56,7 @@ from ..control.rates import (
 from ..control.gains import RATE_PITCH, RATE_ROLL, RATE_YAW
 from ..control.pid import KD, KP
 from ..errors import RacemjError, config_error
+from ..jit import hot
 from ..physics.steady import max_steady_speed, throttle_for_thrust
 from ..sim.state import TRACE, ExitStatus, Mode
 from .progress import GateProgress
@@ -66,7 +66,7 @@ ANGLE_LIMIT_DEG = 55.0
 STICK_MODES = ("acro", "angle")
 
 
-@njit(cache=True)
+@hot
 def throttle_to_collective(throttle: float, idle: float, vbatt: float, k_t: float, k_q: float, k_e: float,
                            r: float, i_nl: float, esc_idle: float, i_limit: float) -> float:
     """Collective thrust, N, of throttle stick ``throttle`` ∈ [0, 1] (see module docstring).
@@ -83,7 +83,7 @@ def throttle_to_collective(throttle: float, idle: float, vbatt: float, k_t: floa
     return 4.0 * k_t * w * w
 
 
-@njit(cache=True)
+@hot
 def collective_to_throttle(collective: float, idle: float, vbatt: float, k_t: float, k_q: float, k_e: float,
                            r: float, i_nl: float, esc_idle: float) -> float:
     """Throttle stick ∈ [0, 1] whose :func:`throttle_to_collective` is ``collective`` (N), clipped."""

@@ -1,4 +1,4 @@
-"""The pilot's laws as compiled scalar functions (``numba.njit(cache=True)``, no allocation).
+"""The pilot's laws as compiled scalar functions (:func:`racemj.jit.hot`, no allocation).
 
 Each is one small law, named by what it returns; angles in rad, positions in W (m), speeds m/s.
 They run inside the simulator's compiled step; :mod:`racemj.guidance.pilot` composes them.
@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
+from ..jit import hot
 
 TWO_PI = 2.0 * math.pi
 
@@ -21,7 +21,7 @@ CROSS_OUTSIDE = 2
 """It crossed the plane in the flight direction outside the opening (a miss)."""
 
 
-@njit(cache=True)
+@hot
 def wrap_angle(a: float) -> float:
     """Wrap an angle to (−π, π], rad."""
     w = a - TWO_PI * math.floor((a + math.pi) / TWO_PI)  # [−π, π) up to rounding
@@ -32,7 +32,7 @@ def wrap_angle(a: float) -> float:
     return w
 
 
-@njit(cache=True)
+@hot
 def heading_to(x: float, y: float, xt: float, yt: float) -> float:
     """Eq 9 (the spec's corrected form): bearing from ``(x, y)`` to the target ``(xt, yt)``.
 
@@ -41,7 +41,7 @@ def heading_to(x: float, y: float, xt: float, yt: float) -> float:
     return math.atan2(yt - y, xt - x)
 
 
-@njit(cache=True)
+@hot
 def reached_waypoint(x: float, y: float, xt: float, yt: float, radius: float) -> bool:
     """Eq 8: the horizontal distance to the target ``√((x_t−x)² + (y_t−y)²)`` is below ``radius`` (m)."""
     dx = xt - x
@@ -49,13 +49,13 @@ def reached_waypoint(x: float, y: float, xt: float, yt: float, radius: float) ->
     return dx * dx + dy * dy < radius * radius
 
 
-@njit(cache=True)
+@hot
 def turn_heading_change(x0: float, y0: float, x1: float, y1: float, x2: float, y2: float) -> float:
     """|Δψ| at waypoint 1 between legs 0→1 and 1→2 (top view), rad in [0, π]."""
     return abs(wrap_angle(math.atan2(y2 - y1, x2 - x1) - math.atan2(y1 - y0, x1 - x0)))
 
 
-@njit(cache=True)
+@hot
 def turn_entry_speed(delta_psi: float, lateral_accel_limit: float, top_speed: float, min_speed: float,
                      excursion: float) -> float:
     """Speed at which the pilot can take a turn of ``delta_psi`` (rad) at a waypoint, m/s.
@@ -78,7 +78,7 @@ def turn_entry_speed(delta_psi: float, lateral_accel_limit: float, top_speed: fl
     return min(top_speed, max(min_speed, v))
 
 
-@njit(cache=True)
+@hot
 def speed_command(dist_to_target: float, v_entry: float, top_speed: float, brake_decel: float) -> float:
     """Braking profile: the fastest speed from which ``v_entry`` is reached at the target, m/s.
 
@@ -89,7 +89,7 @@ def speed_command(dist_to_target: float, v_entry: float, top_speed: float, brake
     return min(top_speed, math.sqrt(v_entry * v_entry + 2.0 * brake_decel * d))
 
 
-@njit(cache=True)
+@hot
 def rate_limit(value: float, target: float, max_rate: float, dt: float) -> float:
     """Move ``value`` towards ``target`` by at most ``max_rate · dt``."""
     step = max_rate * dt
@@ -100,14 +100,14 @@ def rate_limit(value: float, target: float, max_rate: float, dt: float) -> float
     return target
 
 
-@njit(cache=True)
+@hot
 def slew_angle(value: float, target: float, max_rate: float, dt: float) -> float:
     """Turn angle ``value`` towards ``target`` the short way round by at most ``max_rate · dt``;
     the result is wrapped to (−π, π], rad."""
     return wrap_angle(value + rate_limit(0.0, wrap_angle(target - value), max_rate, dt))
 
 
-@njit(cache=True)
+@hot
 def gate_crossing(x0: float, y0: float, z0: float, x1: float, y1: float, z1: float,
                   cx: float, cy: float, cz: float, yaw: float, width: float, height: float) -> int:
     """Did the step ``p0 → p1`` cross the gate's plane, and where?
@@ -136,7 +136,7 @@ def gate_crossing(x0: float, y0: float, z0: float, x1: float, y1: float, z1: flo
     return CROSS_OUTSIDE
 
 
-@njit(cache=True)
+@hot
 def crossed_gate(x0: float, y0: float, z0: float, x1: float, y1: float, z1: float,
                  cx: float, cy: float, cz: float, yaw: float, width: float, height: float) -> bool:
     """True when the step ``p0 → p1`` passed through the gate's opening in the flight direction
@@ -144,7 +144,7 @@ def crossed_gate(x0: float, y0: float, z0: float, x1: float, y1: float, z1: floa
     return gate_crossing(x0, y0, z0, x1, y1, z1, cx, cy, cz, yaw, width, height) == CROSS_OPENING
 
 
-@njit(cache=True)
+@hot
 def reached_waypoint_3d(x: float, y: float, z: float, xt: float, yt: float, zt: float, radius: float) -> bool:
     """Eq 8 in 3-D: the distance to the target ``|p_t − p|`` is below ``radius`` (m). Used where a waypoint has a
     neighbour straight above or below it (Split-S's stacked gates), which the top-view distance cannot tell apart."""
@@ -158,7 +158,7 @@ BRAKE_EXPONENT_MAX = 50.0
 """Cap on ``2 c d`` in :func:`speed_command_drag` (e⁵⁰: far beyond any top speed)."""
 
 
-@njit(cache=True)
+@hot
 def speed_command_drag(dist_to_target: float, v_entry: float, top_speed: float, brake_decel: float,
                        drag_per_mass: float) -> float:
     """Braking profile with body drag helping: the fastest speed from which ``v_entry`` is reached at the target, m/s.
@@ -183,7 +183,7 @@ OBLIQUE_TOLERANCE = 1e-6
 """Slack on ``cos α₀`` in :func:`oblique_brake_factor`, so a gate entered at exactly ``α₀`` (rounding) keeps 1, –."""
 
 
-@njit(cache=True)
+@hot
 def oblique_brake_factor(x0: float, y0: float, x1: float, y1: float, gate_yaw: float, ref_angle: float) -> float:
     """Share of the braking deceleration the pilot plans with for a gate entered off its normal, –.
 

@@ -31,6 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from ..jit import hot
 from ..tracks.track import GATE_CX, GATE_CY, GATE_CZ, GATE_HAS, GATE_HEIGHT, GATE_WIDTH, GATE_YAW, Track
 from .laws import (
     CROSS_NONE,
@@ -94,7 +95,7 @@ def turn_speeds(track: Track, params: PilotParams) -> np.ndarray:
     ])
 
 
-@njit(cache=True)
+@hot
 def pilot_reset(out: np.ndarray, psi0: float, speed0: float, z0: float) -> None:
     """Initialise the pilot's memory: nose ``psi0`` (rad), speed command ``speed0`` (m/s), ``z_ref = z0`` (m)."""
     for k in range(out.shape[0]):
@@ -104,7 +105,7 @@ def pilot_reset(out: np.ndarray, psi0: float, speed0: float, z0: float) -> None:
     out[OUT_Z_REF] = z0
 
 
-@njit(cache=True)
+@njit(cache=True)  # allocates (the stacked flags): not for the step, which calls pilot_step
 def pilot_update(px: float, py: float, pz: float, prev_px: float, prev_py: float, prev_pz: float,
                  target: int, waypoints: np.ndarray, gates: np.ndarray, v_turn: np.ndarray,
                  params: np.ndarray, dt: float, out: np.ndarray) -> int:
@@ -128,7 +129,7 @@ def stacked_waypoints(track: Track) -> np.ndarray:
     return out
 
 
-@njit(cache=True)
+@hot
 def pilot_step(px: float, py: float, pz: float, prev_px: float, prev_py: float, prev_pz: float,
                target: int, waypoints: np.ndarray, gates: np.ndarray, v_turn: np.ndarray, stacked: np.ndarray,
                params: np.ndarray, dt: float, out: np.ndarray) -> int:

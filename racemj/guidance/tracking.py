@@ -32,9 +32,9 @@ import math
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-from numba import njit
 
 from ..conventions import GRAVITY
+from ..jit import hot
 from .laws import wrap_angle
 from .params import PilotParams
 
@@ -202,7 +202,7 @@ def tracking_bandwidth(gains) -> float:
     return float(min(gains.att_roll.kp, gains.att_pitch.kp)) / TRACKING_BANDWIDTH_RATIO
 
 
-@njit(cache=True)
+@hot
 def track_reference(p, s, m, qpos, qvel, ref, dt: float, x_com: float, y_com: float) -> float:
     """One tracker tick (module docstring): writes ``s.acc_des``, ``s.yaw_ref``, ``s.rate_ff``, the clock and the
     error metrics; returns the reference speed ``r |v_ref|`` (m/s) for the trace."""

@@ -3,7 +3,8 @@
 Per rotor and physics step (SPEC §3): ESC duty → battery/motor currents (:mod:`.powertrain`,
 exact over the step) → shaft torque (:mod:`.motor`) → rotor speed (integrated by MuJoCo's hinge)
 → thrust with inflow (:mod:`.propeller`); body drag (:mod:`.drag`). Hot-path functions are
-``numba.njit(cache=True)`` on float64 scalars / preallocated arrays. Parameters and their
+compiled with :func:`racemj.jit.hot` (numba, cached, no reference counting) on float64 scalars /
+preallocated arrays. Parameters and their
 calibrated defaults live in :mod:`.params`; static steady states in :mod:`.steady`.
 """
 

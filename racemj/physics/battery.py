@@ -9,10 +9,11 @@ step can use them without allocating.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from ..jit import hot
 
 
-@njit(cache=True)
+@hot
 def cell_ocv(soc: float, soc_table: np.ndarray, volt_table: np.ndarray) -> float:
     """Per-cell open-circuit voltage by linear interpolation, V; SoC outside the table is clamped.
 
@@ -34,13 +35,13 @@ def cell_ocv(soc: float, soc_table: np.ndarray, volt_table: np.ndarray) -> float
     return volt_table[k - 1] + w * (volt_table[k] - volt_table[k - 1])
 
 
-@njit(cache=True)
+@hot
 def battery_ocv(soc: float, soc_table: np.ndarray, volt_table: np.ndarray, cells: int) -> float:
     """Open-circuit pack voltage ``cells · V_oc,cell(SoC)``, V."""
     return cells * cell_ocv(soc, soc_table, volt_table)
 
 
-@njit(cache=True)
+@hot
 def battery_terminal_voltage(soc: float, i_total: float, soc_table: np.ndarray, volt_table: np.ndarray,
                              cells: int, r_int: float) -> float:
     """Terminal voltage ``V_oc(SoC) − R_int I``, V.
@@ -52,7 +53,7 @@ def battery_terminal_voltage(soc: float, i_total: float, soc_table: np.ndarray, 
     return battery_ocv(soc, soc_table, volt_table, cells) - r_int * i_total
 
 
-@njit(cache=True)
+@hot
 def soc_after(soc: float, i_total: float, dt: float, capacity: float) -> float:
     """State of charge after drawing ``i_total`` (A) for ``dt`` (s) from ``capacity`` (C), –.
 

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
+from ..jit import hot
 
 
-@njit(cache=True)
+@hot
 def body_drag_B(vx: float, vy: float, vz: float, cda_x: float, cda_y: float, cda_z: float,
                 rho: float) -> tuple[float, float, float]:
     """Body drag in B, ``F_i = −½ ρ CdA_i |v| v_i``, N, as ``(F_x, F_y, F_z)``.

@@ -9,10 +9,10 @@ switching stage; the switches' conduction loss is inside the motor's effective r
 
 from __future__ import annotations
 
-from numba import njit
+from ..jit import hot
 
 
-@njit(cache=True)
+@hot
 def esc_duty(throttle: float, idle_duty: float) -> float:
     """Duty ``d = d_idle + (1 − d_idle) u`` with the command ``u`` clipped to [0, 1], –."""
     u = throttle
@@ -23,7 +23,7 @@ def esc_duty(throttle: float, idle_duty: float) -> float:
     return idle_duty + (1.0 - idle_duty) * u
 
 
-@njit(cache=True)
+@hot
 def esc_voltage(throttle: float, v_batt: float, idle_duty: float) -> float:
     """Motor terminal voltage ``d(u) · V_batt``, V.
 
@@ -35,7 +35,7 @@ def esc_voltage(throttle: float, v_batt: float, idle_duty: float) -> float:
     return esc_duty(throttle, idle_duty) * v_batt
 
 
-@njit(cache=True)
+@hot
 def throttle_for_voltage(v_motor: float, v_batt: float, idle_duty: float) -> float:
     """Command that gives ``v_motor`` at ``v_batt``: ``u = (V/V_batt − d_idle)/(1 − d_idle)``, –.
 
@@ -44,7 +44,7 @@ def throttle_for_voltage(v_motor: float, v_batt: float, idle_duty: float) -> flo
     return (v_motor / v_batt - idle_duty) / (1.0 - idle_duty)
 
 
-@njit(cache=True)
+@hot
 def esc_supply_current(duty: float, i_motor: float) -> float:
     """Battery-side current of one ESC by power balance, ``d · I_motor``, A."""
     return duty * i_motor

@@ -10,14 +10,14 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
+from ..jit import hot
 
 OMEGA_FRICTION_EPS = 1.0
 """Below this rotor speed (rad/s) ``sign Ω`` in the friction term is replaced by ``Ω / ε``, so a
 stopped rotor does not chatter between ±i_0 from one step to the next."""
 
 
-@njit(cache=True)
+@hot
 def motor_current_step(i0: float, v: float, omega: float, dt: float, k_e: float, r: float,
                        l: float) -> tuple[float, float]:
     """Exact current over one step of ``L di/dt = V − R i − K_e Ω`` with V and Ω held.
@@ -42,7 +42,7 @@ def motor_current_step(i0: float, v: float, omega: float, dt: float, k_e: float,
     return motor_current_step_weighted(i0, v, omega, k_e, r, decay, g)
 
 
-@njit(cache=True)
+@hot
 def motor_step_weights(dt: float, r: float, l: float) -> tuple[float, float]:
     """``(e^{−h}, (1 − e^{−h})/h)`` with ``h = dt R/L``: the end and mean weights of the initial current, –.
 
@@ -57,7 +57,7 @@ def motor_step_weights(dt: float, r: float, l: float) -> tuple[float, float]:
     return math.exp(-h), -math.expm1(-h) / h
 
 
-@njit(cache=True)
+@hot
 def motor_current_step_weighted(i0: float, v: float, omega: float, k_e: float, r: float, decay: float,
                                 g: float) -> tuple[float, float]:
     """:func:`motor_current_step` with its weights from :func:`motor_step_weights`: ``(i_end, i_mean)``, A."""
@@ -65,7 +65,7 @@ def motor_current_step_weighted(i0: float, v: float, omega: float, k_e: float, r
     return i_ss + (i0 - i_ss) * decay, i_ss + (i0 - i_ss) * g
 
 
-@njit(cache=True)
+@hot
 def motor_mean_weight(dt: float, r: float, l: float) -> float:
     """``g = (1 − e^{−h})/h``, ``h = dt R/L``: the weight of the initial current in the step mean, –.
 
@@ -74,7 +74,7 @@ def motor_mean_weight(dt: float, r: float, l: float) -> float:
     return motor_step_weights(dt, r, l)[1]
 
 
-@njit(cache=True)
+@hot
 def motor_torque(i: float, omega: float, k_t: float, i_nl: float) -> float:
     """Shaft torque ``K_t (i − i_0 sign Ω)``, N·m.
 
@@ -96,7 +96,7 @@ def motor_torque(i: float, omega: float, k_t: float, i_nl: float) -> float:
     return k_t * (i - i_nl * s)
 
 
-@njit(cache=True)
+@hot
 def back_emf(omega: float, k_e: float) -> float:
     """Back-EMF ``K_e Ω``, V."""
     return k_e * omega

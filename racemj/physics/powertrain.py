@@ -23,14 +23,14 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from ..jit import hot
 from .battery import battery_ocv
 from .esc import esc_duty
 from .motor import motor_current_step_weighted, motor_step_weights
 
 
-@njit(cache=True)
+@hot
 def _pack_voltage(v_oc: float, r_int: float, alpha: float, beta: float, p_fixed: float) -> float:
     """Root of ``(1 + R α) V² − (V_oc − R β) V + R p_fixed = 0`` (the larger one), V.
 
@@ -47,7 +47,7 @@ def _pack_voltage(v_oc: float, r_int: float, alpha: float, beta: float, p_fixed:
     return (b + math.sqrt(disc)) / (2.0 * a)
 
 
-@njit(cache=True)
+@hot
 def powertrain_step(throttle: np.ndarray, omega: np.ndarray, current: np.ndarray, soc: float,
                     soc_table: np.ndarray, volt_table: np.ndarray, cells: int, r_int: float,
                     idle_duty: float, i_limit: float, k_e: float, r: float, l: float, dt: float,

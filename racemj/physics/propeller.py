@@ -39,14 +39,15 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+
+from ..jit import hot
 
 _NEWTON_MAX_ITER = 60
 _NEWTON_RTOL = 1e-12   # relative Newton step at exit; the quadratic tail makes the result ~1e-16 accurate
 _NEWTON_ATOL = 1e-14   # m/s
 
 
-@njit(cache=True)
+@hot
 def _inflow_residual(v: float, c0: float, c1: float, va: float, vp: float, k: float) -> tuple[float, float]:
     """``f(v) = k v √(vp² + (va + v)²) + c1 (va + v) − c0`` and ``df/dv``."""
     w = va + v
@@ -59,7 +60,7 @@ def _inflow_residual(v: float, c0: float, c1: float, va: float, vp: float, k: fl
     return f, df
 
 
-@njit(cache=True)
+@hot
 def _solve_inflow(c0: float, c1: float, va: float, vp: float, k: float, guess: float = -1.0) -> float:
     """Root ``v ≥ 0`` of ``k v √(vp² + (va + v)²) = c0 − c1 (va + v)``, m/s (see module docstring).
 
@@ -105,7 +106,7 @@ def _solve_inflow(c0: float, c1: float, va: float, vp: float, k: float, guess: f
     return v
 
 
-@njit(cache=True)
+@hot
 def momentum_inflow(thrust: float, v_axial: float, v_inplane: float, rho: float, area: float) -> float:
     """Induced velocity from momentum theory at a *given* thrust, m/s.
 
@@ -122,7 +123,7 @@ def momentum_inflow(thrust: float, v_axial: float, v_inplane: float, rho: float,
     return _solve_inflow(thrust, 0.0, v_axial, v_inplane, 2.0 * rho * area)
 
 
-@njit(cache=True)
+@hot
 def hover_induced_velocity(thrust: float, rho: float, area: float) -> float:
     """Hover induced velocity ``v_h = √(T / (2ρA))``, m/s (0 for T ≤ 0)."""
     if thrust <= 0.0:
@@ -130,13 +131,13 @@ def hover_induced_velocity(thrust: float, rho: float, area: float) -> float:
     return math.sqrt(thrust / (2.0 * rho * area))
 
 
-@njit(cache=True)
+@hot
 def bem_gain(k_t: float, bem_slope: float, rho: float, area: float) -> float:
     """``a1 = k_T + a2 √(k_T/(2ρA))``, N/(rad/s)²: the Ω² gain that makes hover thrust ``k_T Ω²``."""
     return k_t + bem_slope * math.sqrt(k_t / (2.0 * rho * area))
 
 
-@njit(cache=True)
+@hot
 def induced_velocity(omega: float, v_axial: float, v_inplane: float, k_t: float, bem_slope: float,
                      rho: float, area: float) -> float:
     """Induced velocity of the coupled momentum/blade-element model, m/s.
@@ -156,7 +157,7 @@ def induced_velocity(omega: float, v_axial: float, v_inplane: float, k_t: float,
     return _solve_inflow(a1 * omega * omega, bem_slope * omega, v_axial, v_inplane, 2.0 * rho * area)
 
 
-@njit(cache=True)
+@hot
 def rotor_thrust(omega: float, v_axial: float, v_inplane: float, k_t: float, bem_slope: float,
                  rho: float, area: float, v_guess: float = -1.0) -> tuple[float, float]:
     """Thrust along the rotor axis and induced velocity, ``(T [N], v_i [m/s])``.
@@ -177,7 +178,7 @@ def rotor_thrust(omega: float, v_axial: float, v_inplane: float, k_t: float, bem
     return thrust, v_i
 
 
-@njit(cache=True)
+@hot
 def rotor_thrusts(omega: np.ndarray, v_axial: np.ndarray, v_inplane: np.ndarray, k_t: float,
                   bem_slope: float, rho: float, area: float, thrust_out: np.ndarray,
                   v_i_out: np.ndarray) -> None:
@@ -188,13 +189,13 @@ def rotor_thrusts(omega: np.ndarray, v_axial: np.ndarray, v_inplane: np.ndarray,
         v_i_out[j] = v
 
 
-@njit(cache=True)
+@hot
 def rotor_drag_torque(omega: float, k_q: float) -> float:
     """Aerodynamic drag torque magnitude ``k_Q Ω²``, N·m, signed to oppose the spin (``k_Q Ω |Ω|``)."""
     return k_q * omega * abs(omega)
 
 
-@njit(cache=True)
+@hot
 def disc_velocity(vx: float, vy: float, vz: float, ax: float, ay: float, az: float) -> tuple[float, float]:
     """Split the rotor's velocity relative to the air into ``(V_axial, V_inplane)``, m/s.
 
@@ -209,7 +210,7 @@ def disc_velocity(vx: float, vy: float, vz: float, ax: float, ay: float, az: flo
     return va, math.sqrt(px * px + py * py + pz * pz)
 
 
-@njit(cache=True)
+@hot
 def in_vortex_ring(v_axial: float, v_inplane: float, v_h: float, inplane_limit: float = 1.0) -> bool:
     """True in the vortex-ring region ``−2 < V_axial / v_h < 0`` with ``V_inplane < inplane_limit · v_h``.
 

@@ -24,13 +24,13 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from ..conventions import GRAVITY, RPM
+from ..jit import hot
 from .params import BENCH_ROWS, DEFAULT_PROPULSION, PropulsionParams
 
 
-@njit(cache=True)
+@hot
 def steady_speed(v_motor: float, k_e: float, r: float, i_nl: float, k_q: float) -> float:
     """Static steady rotor speed at motor voltage ``v_motor`` (V) under the load ``k_Q Ω²``, rad/s.
 
@@ -43,19 +43,19 @@ def steady_speed(v_motor: float, k_e: float, r: float, i_nl: float, k_q: float) 
     return 2.0 * c / (b + math.sqrt(b * b + 4.0 * k_q * c))
 
 
-@njit(cache=True)
+@hot
 def steady_current(omega: float, k_e: float, i_nl: float, k_q: float) -> float:
     """Motor current that holds speed ``omega`` (rad/s) against ``k_Q Ω²``: ``k_Q Ω²/K_t + i_0``, A."""
     return k_q * omega * omega / k_e + i_nl
 
 
-@njit(cache=True)
+@hot
 def steady_voltage(omega: float, k_e: float, r: float, i_nl: float, k_q: float) -> float:
     """Motor voltage that holds speed ``omega`` (rad/s) in steady state: ``K_e Ω + R i``, V."""
     return k_e * omega + r * steady_current(omega, k_e, i_nl, k_q)
 
 
-@njit(cache=True)
+@hot
 def speed_at_current(i_motor: float, k_e: float, i_nl: float, k_q: float) -> float:
     """Steady speed at which the load takes motor current ``i_motor`` (A): ``√(K_t (i − i_0)/k_Q)``, rad/s."""
     if i_motor <= i_nl:
@@ -63,13 +63,13 @@ def speed_at_current(i_motor: float, k_e: float, i_nl: float, k_q: float) -> flo
     return math.sqrt(k_e * (i_motor - i_nl) / k_q)
 
 
-@njit(cache=True)
+@hot
 def max_steady_speed(v_motor: float, i_limit: float, k_e: float, r: float, i_nl: float, k_q: float) -> float:
     """Steady speed at motor voltage ``v_motor`` (V) under an ESC current limit ``i_limit`` (A), rad/s."""
     return min(steady_speed(v_motor, k_e, r, i_nl, k_q), speed_at_current(i_limit, k_e, i_nl, k_q))
 
 
-@njit(cache=True)
+@hot
 def throttle_for_thrust(thrust: float, v_batt: float, k_t: float, k_q: float, k_e: float, r: float,
                         i_nl: float, idle_duty: float) -> float:
     """Throttle command for a static thrust at battery voltage ``v_batt``, by inverting the steady model.
@@ -88,7 +88,7 @@ def throttle_for_thrust(thrust: float, v_batt: float, k_t: float, k_q: float, k_
     return (v / v_batt - idle_duty) / (1.0 - idle_duty)
 
 
-@njit(cache=True)
+@hot
 def steady_pack_voltage(v_oc: float, r_int: float, motor_power: float) -> float:
     """Pack terminal voltage that delivers ``motor_power`` (W, Σ v_j i_j) from ``v_oc`` through ``r_int``, V.
 

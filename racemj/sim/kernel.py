@@ -32,14 +32,13 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
-
 from ..control.attitude import body_z_W, quat_to_rpy
 from ..control.cascade import MODE_PILOT, PILOT_TRACKING, cascade_tick, com_xy, due
 from ..control.pid import pid_reset
 from ..guidance.pilot import EVENT_GATE, EVENT_MISS, EVENT_REACHED, OUT_EVENT, OUT_PSI_REF, OUT_SPEED, OUT_VX, \
     OUT_VY, OUT_Z_REF, pilot_step
 from ..guidance.tracking import track_reference
+from ..jit import hot
 from ..physics.battery import soc_after
 from ..physics.drag import body_drag_B
 from ..physics.motor import motor_torque
@@ -60,7 +59,7 @@ _BATTERY_DEPLETED = int(ExitStatus.BATTERY_DEPLETED)
 _CRASH_GATE = int(ExitStatus.CRASH_GATE)
 
 
-@njit(cache=True)
+@hot
 def _rotmat(qpos):
     """Entries r00 … r22 of the body → world rotation of the quaternion ``qpos[3:7]`` (w, x, y, z),
     normalised here; nine scalars rather than a (3, 3) array, so nothing is allocated per step."""
@@ -74,7 +73,7 @@ def _rotmat(qpos):
             2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y))
 
 
-@njit(cache=True)
+@hot
 def propulsion_step(p, s, qpos, qvel, xfrc, ctrl, soc_table, volt_table) -> None:
     """Power train, rotor aerodynamics and body drag for one step; writes ``ctrl``, ``xfrc`` and ``s``.
 
@@ -95,7 +94,7 @@ def propulsion_step(p, s, qpos, qvel, xfrc, ctrl, soc_table, volt_table) -> None
     aero_forces(p, s, qpos, qvel, xfrc)
 
 
-@njit(cache=True)
+@hot
 def aero_forces(p, s, qpos, qvel, xfrc) -> None:
     """Rotor thrust and drag torque at each rotor body and body drag at the frame, into ``xfrc``.
 
@@ -142,7 +141,7 @@ def aero_forces(p, s, qpos, qvel, xfrc) -> None:
     xfrc[f, 2] = r20 * fbx + r21 * fby + r22 * fbz
 
 
-@njit(cache=True)
+@hot
 def pilot_tick(k, p, s, m, qpos, qvel, pilot, track) -> None:
     """The FPV pilot at its rate: target sequencing, splits, and the outer references ``s.vel_cmd``,
     ``s.z_ref``, ``s.yaw_ref`` for the cascade."""
@@ -182,7 +181,7 @@ def pilot_tick(k, p, s, m, qpos, qvel, pilot, track) -> None:
     s.yaw_ref = out[OUT_PSI_REF]
 
 
-@njit(cache=True)
+@hot
 def _tilt_cos(qpos) -> float:
     qw = qpos[3]
     qx = qpos[4]
@@ -191,7 +190,7 @@ def _tilt_cos(qpos) -> float:
     return (qw * qw - qx * qx - qy * qy + qz * qz) / (qw * qw + qx * qx + qy * qy + qz * qz)
 
 
-@njit(cache=True)
+@hot
 def _plan_tilt_cos(qpos, q_ref) -> float:
     """cos of the angle between the body z axis and the planned attitude's body z axis."""
     bx, by, bz = body_z_W(qpos[3:7])
@@ -199,7 +198,7 @@ def _plan_tilt_cos(qpos, q_ref) -> float:
     return bx * rx + by * ry + bz * rz
 
 
-@njit(cache=True)
+@hot
 def _record_metrics(p, s, m, qpos, qvel, legs, mode) -> None:
     dt = p.dt
     m.charge += s.ibatt * dt
@@ -236,7 +235,7 @@ def _record_metrics(p, s, m, qpos, qvel, legs, mode) -> None:
             leg.thrust_dev_min[j] = min(leg.thrust_dev_min[j], dev)
 
 
-@njit(cache=True)
+@hot
 def _accumulate_trace(s) -> None:
     s.acc_n += 1.0
     for j in range(4):
@@ -250,7 +249,7 @@ def _accumulate_trace(s) -> None:
     s.acc_power += s.vbatt * s.ibatt
 
 
-@njit(cache=True)
+@hot
 def _write_trace(k, p, s, qpos, qvel, trace, pilot_out) -> None:
     """Close a trace interval at step ``k`` (time k·dt): kinematics now, electrical means of the interval."""
     row = s.trace_rows
@@ -311,7 +310,7 @@ def _write_trace(k, p, s, qpos, qvel, trace, pilot_out) -> None:
     s.acc_power = 0.0
 
 
-@njit(cache=True)
+@hot
 def segment_distance(px: float, py: float, pz: float, ax: float, ay: float, az: float,
                      bx: float, by: float, bz: float) -> float:
     """Distance from the point ``p`` to the segment ``a``–``b`` in 3-D, m."""
@@ -328,7 +327,7 @@ def segment_distance(px: float, py: float, pz: float, ax: float, ay: float, az: 
     return math.sqrt(dx * dx + dy * dy + dz * dz)
 
 
-@njit(cache=True)
+@hot
 def _check_exit(p, s, qpos, qvel, poles, mode, bars) -> int:
     for i in range(qpos.shape[0]):
         if not math.isfinite(qpos[i]):
@@ -365,7 +364,7 @@ def _check_exit(p, s, qpos, qvel, poles, mode, bars) -> int:
     return _RUNNING
 
 
-@njit(cache=True, nogil=True)
+@hot(nogil=True)
 def run_steps(n_steps, mj, P, S, M, controller, battery, pilot, track, legs, trace) -> int:
     """Run up to ``n_steps`` physics steps; returns the exit status (RUNNING if none occurred).
 
@@ -401,7 +400,7 @@ def run_steps(n_steps, mj, P, S, M, controller, battery, pilot, track, legs, tra
     return _RUNNING
 
 
-@njit(cache=True)
+@hot
 def reset_pids(pid) -> None:
     """Zero every PID state row."""
     for i in range(pid.shape[0]):
