@@ -89,8 +89,10 @@ def bench_step(airframe: str = "SY250", track: str = "square", steps: int = 200_
 def _bare_on_flight_states(sim, track: str, every: int = 500, burst: int = 20) -> float:
     """Steps per second of bare ``mj_step`` from the states of a full-stack lap: every ``every`` steps the lap's
     ``MjData`` (pose, velocities, motor torques, rotor forces) is copied and stepped ``burst`` times with those
-    inputs held (short bursts: with its controller gone the drone must not drift far). MuJoCo's own cost depends on the state (a tilted, spinning, moving drone costs ~20 % more than
-    the hover keyframe), so this is the like-for-like baseline of the full stack's physics."""
+    inputs held (short bursts: with its controller gone the drone must not drift far). MuJoCo's own cost depends
+    on the state and on the applied forces (a flying drone costs a few per cent more than the hover keyframe; it
+    cost 10 % more while the rotor forces were five ``xfrc_applied`` rows rather than one), so this is the
+    like-for-like baseline of the full stack's physics."""
     trk = load_track(track)
     sim.reset(trk.start_position_W, trk.start_yaw)
     sim.set_command(Mode.PILOT)

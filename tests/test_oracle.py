@@ -140,9 +140,28 @@ def _random_state(rng, sim):
 
 def _compiled_propulsion(sim, qpos, qvel, S):
     xfrc = np.zeros((sim.model.nbody, 6))
+    qfrc = np.zeros(sim.model.nv)
     ctrl = np.zeros(4)
-    kernel.propulsion_step(sim.P[0], S[0], qpos, qvel, xfrc, ctrl, sim.soc_tab, sim.volt_tab)
-    return xfrc, ctrl
+    kernel.propulsion_step(sim.P[0], S[0], qpos, qvel, xfrc, qfrc, ctrl, sim.soc_tab, sim.volt_tab)
+    return xfrc, qfrc, ctrl
+
+
+def generalized_forces(sim, qpos, xfrc, qfrc=None):
+    """``qfrc + Σ_b J_bᵀ xfrc_b`` at ``qpos``, by MuJoCo's own ``mj_applyFT`` at each body's centre of mass (what
+    ``mj_step`` does with ``xfrc_applied``): the independent check that the kernel's reduction of the rotor
+    wrenches to one frame wrench and hinge forces applies the same forces as a wrench on each rotor body."""
+    import mujoco
+
+    m = sim.model
+    d = mujoco.MjData(m)
+    d.qpos[:] = qpos
+    mujoco.mj_kinematics(m, d)
+    mujoco.mj_comPos(m, d)
+    out = np.zeros(m.nv) if qfrc is None else qfrc.copy()
+    for b in range(m.nbody):
+        if np.any(xfrc[b]):
+            mujoco.mj_applyFT(m, d, xfrc[b, :3].copy(), xfrc[b, 3:].copy(), d.xipos[b].copy(), b, out)
+    return out
 
 
 @pytest.mark.parametrize("r_int, i_limit", [(0.0, 45.0), (0.03, 45.0), (0.12, 30.0), (0.3, 60.0), (0.05, 12.0)])
@@ -153,7 +172,7 @@ def test_compiled_propulsion_step_equals_the_plain_python_reference(r_int, i_lim
         qpos, qvel, S = _random_state(rng, sim)
         s0 = S[0].copy()
         ref = reference_propulsion(sim, s0, qpos, qvel)
-        xfrc, ctrl = _compiled_propulsion(sim, qpos, qvel, S)
+        xfrc, qfrc, ctrl = _compiled_propulsion(sim, qpos, qvel, S)
         s = S[0]
         for key in ("vbatt", "ibatt", "soc"):
             assert s[key] == pytest.approx(ref[key], rel=1e-12, abs=1e-12), key
@@ -161,7 +180,11 @@ def test_compiled_propulsion_step_equals_the_plain_python_reference(r_int, i_lim
             np.testing.assert_allclose(s[key], ref[key], rtol=1e-12, atol=1e-11, err_msg=key)
         np.testing.assert_array_equal(s["esc_limited"], ref["limited"])
         np.testing.assert_allclose(ctrl, ref["torque"], rtol=1e-12, atol=1e-14)
-        np.testing.assert_allclose(xfrc, ref["xfrc"], rtol=1e-12, atol=1e-12)
+        rotors = slice(sim.P[0]["rotor_body"], sim.P[0]["rotor_body"] + 4)
+        assert not np.any(xfrc[rotors]), "the rotor wrenches travel as the frame's wrench and the hinges' forces"
+        q_ref = generalized_forces(sim, qpos, ref["xfrc"])
+        q_new = generalized_forces(sim, qpos, xfrc, qfrc)
+        np.testing.assert_allclose(q_new, q_ref, rtol=1e-11, atol=1e-11 * np.max(np.abs(q_ref)))
 
 
 # ------------------------------------------------------------------ plain-Python cascade reference

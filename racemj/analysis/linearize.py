@@ -5,7 +5,7 @@ Two independent routes, checked against each other in the tests:
 * :func:`linearize_hover` — MuJoCo's ``mjd_transitionFD`` on the compiled model at the hover trim.
   State ``x = [dq (nv), qvel (nv)]`` (free joint: position, rotation; four rotor hinges), inputs
   ``u = ctrl`` (the rotor hinge torques, N·m). The rotor thrust and drag torque are *not* MuJoCo
-  actuators (the compiled step writes them into ``xfrc_applied`` from the rotor speeds), so during
+  actuators (the compiled step writes them into ``xfrc_applied`` and ``qfrc_applied`` from the rotor speeds), so during
   the differencing a control callback recomputes them from the perturbed state with the very law
   the step uses (:func:`racemj.physics.propeller.rotor_thrust`, ``Q = k_Q Ω|Ω|``). The result
   therefore contains rotor speed → thrust → body acceleration.
@@ -98,7 +98,7 @@ def _propulsion_callback(sim):
     S = STATE.zeros()
 
     def callback(m, d):
-        kernel.aero_forces(sim.P[0], S[0], d.qpos, d.qvel, d.xfrc_applied)
+        kernel.aero_forces(sim.P[0], S[0], d.qpos, d.qvel, d.xfrc_applied, d.qfrc_applied)
 
     return callback
 

@@ -16,7 +16,7 @@ the simulation only between chunks (observers).
 
 Argument groups of :func:`run_steps` (tuples, so the compiled signature stays short):
 
-* ``mj`` = ``(model_ptr, data_ptr, qpos, qvel, ctrl, xfrc_applied)`` — MuJoCo's model, data and views.
+* ``mj`` = ``(model_ptr, data_ptr, qpos, qvel, ctrl, xfrc_applied, qfrc_applied)`` — MuJoCo's model, data and views.
 * ``P``, ``S``, ``M`` — one-element arrays of :data:`~racemj.sim.state.PARAMS`, :data:`~racemj.sim.state.STATE`,
   :data:`~racemj.sim.state.METRICS`.
 * ``controller`` = ``(cmd, gains, pid, mixer)``; ``battery`` = ``(soc_table, cell_voltage_table)``.
@@ -74,8 +74,8 @@ def _rotmat(qpos):
 
 
 @hot
-def propulsion_step(p, s, qpos, qvel, xfrc, ctrl, soc_table, volt_table) -> None:
-    """Power train, rotor aerodynamics and body drag for one step; writes ``ctrl``, ``xfrc`` and ``s``.
+def propulsion_step(p, s, qpos, qvel, xfrc, qfrc, ctrl, soc_table, volt_table) -> None:
+    """Power train, rotor aerodynamics and body drag for one step; writes ``ctrl``, ``xfrc``, ``qfrc`` and ``s``.
 
     Reads the throttles from ``s.throttle`` and the rotor speeds from the hinge velocities ``qvel[6:10]``.
     """
@@ -91,20 +91,30 @@ def propulsion_step(p, s, qpos, qvel, xfrc, ctrl, soc_table, volt_table) -> None
         tau = motor_torque(s.current_mean[j], qvel[6 + j], p.k_e, p.i_no_load)
         s.torque[j] = tau
         ctrl[j] = tau
-    aero_forces(p, s, qpos, qvel, xfrc)
+    aero_forces(p, s, qpos, qvel, xfrc, qfrc)
 
 
 @hot
-def aero_forces(p, s, qpos, qvel, xfrc) -> None:
-    """Rotor thrust and drag torque at each rotor body and body drag at the frame, into ``xfrc``.
+def aero_forces(p, s, qpos, qvel, xfrc, qfrc) -> None:
+    """Rotor thrust and drag torque and body drag, as MuJoCo's applied forces: the frame's ``xfrc`` row and the
+    rotor hinges' ``qfrc[6:10]``.
 
-    Also writes ``s.thrust`` and ``s.in_vortex_ring``. Used by the step and by the hover linearisation.
+    Each rotor's thrust acts along its axis at its hub, and its drag torque about its axis on the rotor (SPEC §3).
+    Since a rotor is a rigid body on a hinge about that axis, both reduce exactly to a wrench on the frame body
+    (thrust at the hub, drag torque passed through) plus the drag torque as the hinge's generalised force
+    (virtual power: ``τ·(ω_frame + θ̇ a) = τ·ω_frame + (τ·a) θ̇``). MuJoCo then forms one Cartesian wrench's
+    Jacobian per step instead of five (measured 8 % of a flying step). Also writes ``s.thrust`` and
+    ``s.in_vortex_ring``. Used by the step, the trim and the hover linearisation.
     """
     # rotor aerodynamics: velocity of each hub relative to still air, v = v_origin + R (ω_B × r_B)
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = _rotmat(qpos)
     wx = qvel[3]
     wy = qvel[4]
     wz = qvel[5]
+    tx = 0.0  # the frame's torque about its own centre of mass, B: thrust moments and passed-through drag torques
+    ty = 0.0
+    tz = 0.0
+    t_sum = 0.0
     for j in range(4):
         rx = p.rotor_B[j, 0]
         ry = p.rotor_B[j, 1]
@@ -121,24 +131,26 @@ def aero_forces(p, s, qpos, qvel, xfrc) -> None:
         s.v_induced[j] = v_i
         s.thrust[j] = thrust
         s.in_vortex_ring[j] = 1.0 if in_vortex_ring(v_ax, v_in, p.v_hover_inflow, 1.0) else 0.0
-        q_drag = p.spin[j] * rotor_drag_torque(omega, p.k_q)
-        b = p.rotor_body + j
-        xfrc[b, 0] = thrust * r02
-        xfrc[b, 1] = thrust * r12
-        xfrc[b, 2] = thrust * r22
-        xfrc[b, 3] = -q_drag * r02
-        xfrc[b, 4] = -q_drag * r12
-        xfrc[b, 5] = -q_drag * r22
+        q_drag = rotor_drag_torque(omega, p.k_q)  # opposes the hinge's spin; on the rotor −spin·q_drag along z_B
+        t_sum += thrust
+        tx += thrust * (ry - p.frame_com_B[1])  # (r − c) × (0, 0, T)
+        ty -= thrust * (rx - p.frame_com_B[0])
+        tz -= p.spin[j] * q_drag
+        qfrc[6 + j] = -q_drag  # the hinge axis is spin·z_B: (−spin q_drag z)·(spin z) = −q_drag
 
     # body drag in B, applied at the frame's centre of mass
     vbx = r00 * qvel[0] + r10 * qvel[1] + r20 * qvel[2]
     vby = r01 * qvel[0] + r11 * qvel[1] + r21 * qvel[2]
     vbz = r02 * qvel[0] + r12 * qvel[1] + r22 * qvel[2]
     fbx, fby, fbz = body_drag_B(vbx, vby, vbz, p.cda_B[0], p.cda_B[1], p.cda_B[2], p.rho)
+    fbz += t_sum
     f = p.frame_body
     xfrc[f, 0] = r00 * fbx + r01 * fby + r02 * fbz
     xfrc[f, 1] = r10 * fbx + r11 * fby + r12 * fbz
     xfrc[f, 2] = r20 * fbx + r21 * fby + r22 * fbz
+    xfrc[f, 3] = r00 * tx + r01 * ty + r02 * tz
+    xfrc[f, 4] = r10 * tx + r11 * ty + r12 * tz
+    xfrc[f, 5] = r20 * tx + r21 * ty + r22 * tz
 
 
 @hot
@@ -370,7 +382,7 @@ def run_steps(n_steps, mj, P, S, M, controller, battery, pilot, track, legs, tra
 
     Runs without the GIL: independent simulators (each with its own MjData) can step in parallel threads.
     """
-    m_ptr, d_ptr, qpos, qvel, ctrl, xfrc = mj
+    m_ptr, d_ptr, qpos, qvel, ctrl, xfrc, qfrc = mj
     cmd, gains, pid, mixer = controller
     soc_table, volt_table = battery
     p = P[0]
@@ -384,7 +396,7 @@ def run_steps(n_steps, mj, P, S, M, controller, battery, pilot, track, legs, tra
         if mode == MODE_PILOT:
             pilot_tick(k, p, s, m, qpos, qvel, pilot, track)
         cascade_tick(k, p, s, cmd, mode, qpos, qvel, gains, pid, mixer)
-        propulsion_step(p, s, qpos, qvel, xfrc, ctrl, soc_table, volt_table)
+        propulsion_step(p, s, qpos, qvel, xfrc, qfrc, ctrl, soc_table, volt_table)
         mj_step_c(m_ptr, d_ptr)
         s.step = k + 1
         _record_metrics(p, s, m, qpos, qvel, legs, mode)

@@ -165,6 +165,7 @@ class Simulator:
         p["rotor_B"] = self.geometry.rotor_B
         p["spin"] = self.geometry.spin
         p["frame_body"] = self.model.body("frame").id
+        p["frame_com_B"] = self.model.body_ipos[p["frame_body"]]
         p["rotor_body"] = self.model.body("rotor1").id
         p["k_e"] = m.k_e
         p["r_motor"] = m.resistance
@@ -320,7 +321,7 @@ class Simulator:
         """The arguments of :func:`racemj.sim.kernel.run_steps` after ``n_steps``, in its order (for callers that
         drive the compiled step themselves)."""
         d = self.data
-        return ((self.model._address, d._address, d.qpos, d.qvel, d.ctrl, d.xfrc_applied), self.P, self.S,
+        return ((self.model._address, d._address, d.qpos, d.qvel, d.ctrl, d.xfrc_applied, d.qfrc_applied), self.P, self.S,
                 self.M, (self.cmd, self.gain_rows, self.pid, self.mixer), (self.soc_tab, self.volt_tab),
                 (self.pilot_p, self.pilot_out, self.reference),
                 (self.targets, self.gates, self.v_turn, self.poles, self.splits, self.bars, self.stacked),

@@ -103,6 +103,7 @@ PARAMS = _r(
     ("com_B", V3, "m", "centre of mass in the frame body's axes (the x–y loops act on it)"),
     ("rotor_B", (4, 3), "m", "rotor hub positions relative to the frame origin"),
     ("spin", M4, "–", "spin sign per motor, +1 counter-clockwise seen from above"),
+    ("frame_com_B", V3, "m", "the frame body's own centre of mass in its axes (where its xfrc_applied row acts)"),
     ("frame_body", (), "–", "MuJoCo body id of the frame", "i8"),
     ("rotor_body", (), "–", "MuJoCo body id of rotor1 (rotor2..4 follow)", "i8"),
     # motor, ESC, battery

@@ -96,7 +96,8 @@ def solve_hover(sim, soc: float = 1.0) -> HoverTrim:
         d.qvel[:] = 0.0
         d.qvel[6:10] = omega
         d.xfrc_applied[:] = 0.0
-        kernel.aero_forces(p, s, d.qpos, d.qvel, d.xfrc_applied)
+        d.qfrc_applied[:] = 0.0
+        kernel.aero_forces(p, s, d.qpos, d.qvel, d.xfrc_applied, d.qfrc_applied)
         for j in range(4):
             d.ctrl[j] = p["k_e"] * (current[j] - p["i_no_load"])  # the shaft torque K_t (i − i_0) at speed
         mujoco.mj_forward(m, d)
