@@ -116,3 +116,29 @@ def test_corrupt_trace_in_sweep_is_recomputed(tmp_path, capsys):
     warn = [ln for ln in captured.err.splitlines() if "warning" in ln]
     assert len(warn) == 1 and "trace.parquet" in warn[0] and "recomputing" in warn[0], captured.err
     assert main(argv) == 0 and "already done" in capsys.readouterr().out
+
+
+def _raise_import_error_from_interrupt(args):
+    try:
+        raise KeyboardInterrupt
+    except KeyboardInterrupt as exc:  # what pybind11 does when Ctrl-C lands inside a C extension's import
+        raise ImportError("initialization failed") from exc
+
+
+def _raise_import_error(args):
+    raise ImportError("no module named nowhere")
+
+
+@pytest.mark.parametrize("func, code", [(_raise_import_error_from_interrupt, 130), (_raise_import_error, None)])
+def test_an_interrupt_wrapped_by_an_import_is_an_interrupt(monkeypatch, capsys, func, code):
+    # seen in the slow suite: SIGINT during `import mujoco` surfaced as "ImportError: initialization failed"
+    import racemj.cli.fly as fly
+    from racemj.cli import main
+
+    monkeypatch.setattr(fly, "cmd_fly", func)
+    if code is None:  # a real import failure is a bug and keeps its traceback
+        with pytest.raises(ImportError):
+            main(["fly", "-q"])
+        return
+    assert main(["fly", "-q"]) == code
+    assert capsys.readouterr().err.strip() == "racemj: interrupted"

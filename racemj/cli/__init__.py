@@ -48,6 +48,17 @@ def _check_environment() -> None:
                           "(software) or glfw (a screen), or unset it")
 
 
+def _caused_by_interrupt(exc: BaseException) -> bool:
+    """True when a KeyboardInterrupt is among the causes or contexts of ``exc``."""
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, KeyboardInterrupt):
+            return True
+        seen.add(id(exc))
+        exc = exc.__cause__ or exc.__context__
+    return False
+
+
 def main(argv: list[str] | None = None) -> int:
     from .. import io
 
@@ -71,6 +82,11 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("racemj: interrupted", file=sys.stderr)
         return 130
+    except Exception as exc:
+        if not _caused_by_interrupt(exc):
+            raise
+        print("racemj: interrupted", file=sys.stderr)  # e.g. Ctrl-C inside a C extension's import, which
+        return 130  # pybind11 reports as "ImportError: initialization failed" caused by the KeyboardInterrupt
     finally:
         if ok:
             io.forget_created_dirs()

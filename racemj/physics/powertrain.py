@@ -75,8 +75,21 @@ def powertrain_step(throttle: np.ndarray, omega: np.ndarray, current: np.ndarray
         (v_batt, i_batt): battery terminal voltage (V) and current drawn from it (A), step means.
         Advance the state of charge with ``soc_after(soc, i_batt, dt, capacity)``.
     """
-    n = throttle.shape[0]
     decay, g = motor_step_weights(dt, r, l)
+    return powertrain_step_weighted(throttle, omega, current, soc, soc_table, volt_table, cells, r_int, idle_duty,
+                                    i_limit, k_e, r, decay, g, i_mean_out, v_motor_out, limited_out)
+
+
+@hot
+def powertrain_step_weighted(throttle: np.ndarray, omega: np.ndarray, current: np.ndarray, soc: float,
+                             soc_table: np.ndarray, volt_table: np.ndarray, cells: int, r_int: float,
+                             idle_duty: float, i_limit: float, k_e: float, r: float, decay: float, g: float,
+                             i_mean_out: np.ndarray, v_motor_out: np.ndarray,
+                             limited_out: np.ndarray) -> tuple[float, float]:
+    """:func:`powertrain_step` with the motor's step weights ``(decay, g)`` of
+    :func:`racemj.physics.motor.motor_step_weights` given (they depend on the step and the motor only: the
+    simulator computes them once per run instead of two exponentials per step)."""
+    n = throttle.shape[0]
     v_oc = battery_ocv(soc, soc_table, volt_table, cells)
     for j in range(n):
         limited_out[j] = 0.0

@@ -43,7 +43,7 @@ import numpy as np
 from ..jit import hot
 
 _NEWTON_MAX_ITER = 60
-_NEWTON_RTOL = 1e-12   # relative Newton step at exit; the quadratic tail makes the result ~1e-16 accurate
+_NEWTON_RTOL = 1e-8    # relative Newton step at exit; the quadratic tail makes the returned iterate ~1e-16 accurate
 _NEWTON_ATOL = 1e-14   # m/s
 
 

@@ -42,7 +42,7 @@ from ..jit import hot
 from ..physics.battery import soc_after
 from ..physics.drag import body_drag_B
 from ..physics.motor import motor_torque
-from ..physics.powertrain import powertrain_step
+from ..physics.powertrain import powertrain_step_weighted
 from ..physics.propeller import disc_velocity, in_vortex_ring, rotor_drag_torque, rotor_thrust
 from .mjlib import mj_step_c
 from .state import ExitStatus
@@ -81,9 +81,10 @@ def propulsion_step(p, s, qpos, qvel, xfrc, qfrc, ctrl, soc_table, volt_table) -
     """
     dt = p.dt
     # battery ⇄ ESCs ⇄ motors, closed implicitly over the step (physics.powertrain)
-    vbatt, ibatt = powertrain_step(s.throttle, qvel[6:10], s.current, s.soc, soc_table, volt_table, p.cells,
-                                   p.r_int, p.idle_duty, p.i_limit, p.k_e, p.r_motor, p.l_motor, dt,
-                                   s.current_mean, s.vmotor, s.esc_limited)
+    vbatt, ibatt = powertrain_step_weighted(s.throttle, qvel[6:10], s.current, s.soc, soc_table, volt_table,
+                                            p.cells, p.r_int, p.idle_duty, p.i_limit, p.k_e, p.r_motor,
+                                            p.motor_decay, p.motor_mean_weight, s.current_mean, s.vmotor,
+                                            s.esc_limited)
     s.vbatt = vbatt
     s.ibatt = ibatt
     s.soc = soc_after(s.soc, ibatt, dt, p.capacity)
@@ -340,6 +341,12 @@ def segment_distance(px: float, py: float, pz: float, ax: float, ay: float, az: 
 
 
 @hot
+def _outside_box(x: float, a: float, b: float, reach: float) -> bool:
+    """True when coordinate ``x`` lies more than ``reach`` outside the interval between ``a`` and ``b``."""
+    return x < min(a, b) - reach or x > max(a, b) + reach
+
+
+@hot
 def _check_exit(p, s, qpos, qvel, poles, mode, bars) -> int:
     for i in range(qpos.shape[0]):
         if not math.isfinite(qpos[i]):
@@ -357,8 +364,12 @@ def _check_exit(p, s, qpos, qvel, poles, mode, bars) -> int:
         if qpos[2] < poles[i, 3] and dx * dx + dy * dy < (poles[i, 2] + p.drone_radius) ** 2:
             return _CRASH_POLE
     for i in range(bars.shape[0]):
+        reach = bars[i, 6] + p.drone_radius
+        if _outside_box(qpos[0], bars[i, 0], bars[i, 3], reach) or _outside_box(qpos[1], bars[i, 1], bars[i, 4], reach) \
+                or _outside_box(qpos[2], bars[i, 2], bars[i, 5], reach):
+            continue  # outside the bar's box grown by the reach: farther than the reach (the exact test costs more)
         if segment_distance(qpos[0], qpos[1], qpos[2], bars[i, 0], bars[i, 1], bars[i, 2], bars[i, 3], bars[i, 4],
-                            bars[i, 5]) < bars[i, 6] + p.drone_radius:
+                            bars[i, 5]) < reach:
             return _CRASH_GATE
     if _tilt_cos(qpos) < math.cos(p.tilt_crash):
         # the tracker flies planned flips (a split-S is flown inverted): it is lost only when as far from the

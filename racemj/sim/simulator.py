@@ -23,6 +23,7 @@ from ..guidance.params import PilotParams, check_pilot_against_tilt, default_pil
 from ..guidance.limit import pilot_targets
 from ..guidance.pilot import OUT_SIZE, pilot_reset, stacked_waypoints
 from ..guidance.tracking import REF_COLS, TrackingPilot
+from ..physics.motor import motor_step_weights
 from ..physics.propeller import hover_induced_velocity
 from ..tracks.track import GATE_COLS, Track
 from ..vehicle import Vehicle
@@ -170,6 +171,7 @@ class Simulator:
         p["k_e"] = m.k_e
         p["r_motor"] = m.resistance
         p["l_motor"] = m.inductance
+        p["motor_decay"], p["motor_mean_weight"] = motor_step_weights(self.dt, m.resistance, m.inductance)
         p["i_no_load"] = m.no_load_current
         p["idle_duty"] = prop.esc.idle_duty
         p["i_limit"] = prop.esc.current_limit
