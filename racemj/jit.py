@@ -5,10 +5,12 @@ physical laws, the cascade, the pilot, the kernel's wiring). They allocate nothi
 preallocated arrays and records. With numba's runtime (NRT) on, each array view (``qpos[3:7]``, a gains row, a
 record's array field) and each tuple of arrays unpacked costs an atomic increment and decrement of the array's
 reference count; numba's pruning pass removes such pairs only where they meet in one basic block, not across the
-branches of a controller (numba issue #2350). Measured on the SY250 lap: 143 of these atomic operations per physics
-step, 19 % of the full stack's time (``racemj bench``). Compiled without NRT (numba's ``_nrt=False`` flag, which numba
-itself uses for that purpose), the same code runs with none, gives bit-identical results, and any allocation in it
-is a compile error — the "allocates nothing" rule of the hot path is then enforced by the compiler.
+branches of a controller (numba issue #2350). Counted on the SY250 lap (gdb breakpoints on ``NRT_incref`` and
+``NRT_decref``): 143 of these atomic operations per physics step. Compiled without NRT (numba's ``_nrt=False`` flag,
+which numba's own developers use to measure exactly this), the same code runs with none and gives bit-identical
+laps; the full stack went from 188 k to 217 k steps/s (``racemj bench``, 2-core development machine). Any
+allocation in a ``hot`` function is a compile error, so the "allocates nothing" rule of the hot path is enforced
+by the compiler.
 
 Functions that are called per step but allocate (none today) must use plain ``numba.njit``.
 """

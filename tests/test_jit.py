@@ -1,10 +1,11 @@
 """The per-step path is compiled without numba's reference counting (racemj.jit.hot), and that is safe.
 
 Why it matters: with NRT on, the SY250 lap executed 143 atomic reference-count operations per physics step
-(counted with gdb breakpoints on NRT_incref/NRT_decref), 19 % of the full stack's time. These tests pin the three
-properties the speed rests on: every compiled function of the hot modules is a ``hot`` one (so none can bring the
-runtime back through the call tree), a ``hot`` function really emits no reference counting for the patterns the
-kernel uses (views, rows, record array fields, tuples of arrays), and allocation in one is a compile error.
+(counted with gdb breakpoints on NRT_incref/NRT_decref); without them the full stack is 15 % faster. These tests
+pin the three properties the speed rests on: every compiled function of the hot modules is a ``hot`` one (so none
+can bring the runtime back through the call tree), a ``hot`` function really emits no reference counting for the
+patterns the kernel uses (views, rows, record array fields, tuples of arrays), and allocation in one is a compile
+error.
 """
 
 from __future__ import annotations
