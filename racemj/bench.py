@@ -185,9 +185,11 @@ def format_bench(res: dict) -> str:
     lines = [f"racemj benchmark — {res['airframe']} on {res['track']}" + (f", {res['steps']} steps, best of 3"
                                                                           if "steps" in res else "")]
     if "full_stack" in res:
-        for key in ("bare_mj_step_python_loop", "bare_mj_step_compiled_loop", "open_loop_propulsion", "full_stack"):
+        for key in ("bare_mj_step_python_loop", "bare_mj_step_compiled_loop", "bare_mj_step_flight_states",
+                    "open_loop_propulsion", "full_stack"):
             lines.append(f"  {key:<28} {res[key]:>12,.0f} steps/s")
-        lines.append(f"  full stack / bare mj_step     {res['ratio_full_to_bare']:.2f}")
+        lines.append(f"  full stack / bare mj_step     {res['ratio_full_to_bare']:.3f} (hover keyframe), "
+                     f"{res['ratio_full_to_bare_flight']:.3f} (flown states)")
         lines.append(f"  open loop / bare mj_step      {res['ratio_open_loop_to_bare']:.2f}")
         lines.append(f"  real-time factor              {res['real_time_factor']:.0f}×")
     if "lap_wall_s_none" in res:
