@@ -91,7 +91,7 @@ def _bare_on_flight_states(sim, track: str, every: int = 500, burst: int = 20) -
     ``MjData`` (pose, velocities, motor torques, rotor forces) is copied and stepped ``burst`` times with those
     inputs held (short bursts: with its controller gone the drone must not drift far). MuJoCo's own cost depends
     on the state and on the applied forces (a flying drone costs a few per cent more than the hover keyframe; it
-    cost 10 % more while the rotor forces were five ``xfrc_applied`` rows rather than one), so this is the
+    cost 9 % more while the rotor forces were five ``xfrc_applied`` rows rather than one), so this is the
     like-for-like baseline of the full stack's physics."""
     trk = load_track(track)
     sim.reset(trk.start_position_W, trk.start_yaw)

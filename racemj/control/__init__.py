@@ -1,8 +1,8 @@
 """Flight-control building blocks: PID, allocation/mixer, attitude helpers, cascade gains, Betaflight rates.
 
 Pure numpy/numba, no mujoco import. Hot functions (``pid_step``, ``mix``, the attitude helpers)
-are compiled with :func:`racemj.jit.hot` (numba, cached, no reference counting) on float64 scalars and preallocated arrays, for the compiled
-simulator loop. Frames, units and motor numbering follow :mod:`racemj.conventions`.
+are compiled with :func:`racemj.jit.hot` (numba, cached, no reference counting) on float64 scalars and
+preallocated arrays, for the compiled simulator loop. Frames, units and motor numbering follow :mod:`racemj.conventions`.
 """
 
 from .allocation import allocation_matrix, hover_thrusts, mix, mixer_matrix

@@ -4,8 +4,7 @@ Per rotor and physics step (SPEC §3): ESC duty → battery/motor currents (:mod
 exact over the step) → shaft torque (:mod:`.motor`) → rotor speed (integrated by MuJoCo's hinge)
 → thrust with inflow (:mod:`.propeller`); body drag (:mod:`.drag`). Hot-path functions are
 compiled with :func:`racemj.jit.hot` (numba, cached, no reference counting) on float64 scalars /
-preallocated arrays. Parameters and their
-calibrated defaults live in :mod:`.params`; static steady states in :mod:`.steady`.
+preallocated arrays. Parameters and their calibrated defaults live in :mod:`.params`; static steady states in :mod:`.steady`.
 """
 
 from .battery import battery_ocv, battery_terminal_voltage, cell_ocv, soc_after

@@ -365,8 +365,8 @@ def _check_exit(p, s, qpos, qvel, poles, mode, bars) -> int:
             return _CRASH_POLE
     for i in range(bars.shape[0]):
         reach = bars[i, 6] + p.drone_radius
-        if _outside_box(qpos[0], bars[i, 0], bars[i, 3], reach) or _outside_box(qpos[1], bars[i, 1], bars[i, 4], reach) \
-                or _outside_box(qpos[2], bars[i, 2], bars[i, 5], reach):
+        if (_outside_box(qpos[0], bars[i, 0], bars[i, 3], reach) or _outside_box(qpos[1], bars[i, 1], bars[i, 4], reach)
+                or _outside_box(qpos[2], bars[i, 2], bars[i, 5], reach)):
             continue  # outside the bar's box grown by the reach: farther than the reach (the exact test costs more)
         if segment_distance(qpos[0], qpos[1], qpos[2], bars[i, 0], bars[i, 1], bars[i, 2], bars[i, 3], bars[i, 4],
                             bars[i, 5]) < reach:

@@ -323,8 +323,8 @@ class Simulator:
         """The arguments of :func:`racemj.sim.kernel.run_steps` after ``n_steps``, in its order (for callers that
         drive the compiled step themselves)."""
         d = self.data
-        return ((self.model._address, d._address, d.qpos, d.qvel, d.ctrl, d.xfrc_applied, d.qfrc_applied), self.P, self.S,
-                self.M, (self.cmd, self.gain_rows, self.pid, self.mixer), (self.soc_tab, self.volt_tab),
+        return ((self.model._address, d._address, d.qpos, d.qvel, d.ctrl, d.xfrc_applied, d.qfrc_applied), self.P,
+                self.S, self.M, (self.cmd, self.gain_rows, self.pid, self.mixer), (self.soc_tab, self.volt_tab),
                 (self.pilot_p, self.pilot_out, self.reference),
                 (self.targets, self.gates, self.v_turn, self.poles, self.splits, self.bars, self.stacked),
                 (self.seg, self.hover_voltage, self.hover_thrust), self._trace_rows)

@@ -110,7 +110,7 @@ PARAMS = _r(
     ("k_e", (), "V·s/rad", "motor back-EMF constant (= K_t)"),
     ("r_motor", (), "Ω", "motor effective resistance"),
     ("l_motor", (), "H", "motor inductance"),
-    ("motor_decay", (), "–", "e^{−dt R/L}: a motor current's decay over one step (physics.motor.motor_step_weights)"),
+    ("motor_decay", (), "–", "e^{−dt R/L}: a motor current's decay over one step (motor_step_weights)"),
     ("motor_mean_weight", (), "–", "(1 − e^{−h})/h, h = dt R/L: the initial current's weight in the step mean"),
     ("i_no_load", (), "A", "motor no-load current"),
     ("idle_duty", (), "–", "ESC duty at zero throttle"),
