@@ -283,3 +283,44 @@ def write_model(spec: mujoco.MjSpec, out_dir: Path, name: str) -> tuple[Path, Pa
     for path, text in files.items():
         write_text(path, text, "--out")
     return out_dir / "drone.xml", out_dir / "scene.xml"
+
+
+_COMPARED_PREFIXES = ("body_", "jnt_", "dof_", "geom_", "site_", "actuator_", "sensor_", "cam_", "key_",
+                      "mesh_", "mat_", "tex_", "light_")
+
+
+def model_differences(a: mujoco.MjModel, b: mujoco.MjModel, rtol: float = 1e-9, atol: float = 1e-12) -> list[str]:
+    """What differs between two compiled models, as one line per field (empty: the same model).
+
+    Compares what a model *is* — sizes, names, the body tree with masses, COMs and inertias, joints,
+    DOFs, geoms, sites, actuators, sensors, cameras, keyframes, meshes, materials and options — to
+    ``rtol``/``atol``, so that two MuJoCo versions that print the same model differently agree, and
+    a 1e-6 change of an inertia or an axis does not.
+    """
+    out = []
+    sizes = [f for f in dir(a) if f.startswith("n") and isinstance(getattr(a, f), int)]
+    for f in sizes:
+        if getattr(a, f) != getattr(b, f, None):
+            out.append(f"{f}: {getattr(a, f)} != {getattr(b, f, None)}")
+    if out:
+        return out  # arrays of different lengths say nothing more
+    if bytes(a.names) != bytes(b.names):
+        out.append("names differ")
+    fields = [f for f in dir(a) if f.startswith(_COMPARED_PREFIXES)]
+    pairs = [(f, getattr(a, f), getattr(b, f)) for f in fields]
+    pairs += [(f"opt.{f}", getattr(a.opt, f), getattr(b.opt, f)) for f in dir(a.opt) if not f.startswith("_")]
+    for name, x, y in pairs:
+        if callable(x):
+            continue
+        x, y = np.asarray(x), np.asarray(y)
+        if x.dtype.kind not in "fiub":
+            continue
+        if x.shape != y.shape:
+            out.append(f"{name}: shape {x.shape} != {y.shape}")
+        elif x.dtype.kind == "f":
+            if not np.allclose(x, y, rtol=rtol, atol=atol, equal_nan=True):
+                k = int(np.argmax(np.abs(x - y)))
+                out.append(f"{name}: {x.ravel()[k]!r} != {y.ravel()[k]!r} (largest difference)")
+        elif not np.array_equal(x, y):
+            out.append(f"{name}: differs")
+    return out

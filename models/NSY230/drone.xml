@@ -8,10 +8,10 @@
 
   <default>
     <default class="visual">
-      <geom contype="0" conaffinity="0" group="2"/>
+      <geom contype="0" conaffinity="0" group="2" mass="0"/>
     </default>
     <default class="collision">
-      <geom group="3" rgba="0.5 0.5 0.5 0"/>
+      <geom group="3" rgba="0.5 0.5 0.5 0" mass="0"/>
     </default>
   </default>
 
@@ -30,65 +30,65 @@
 
   <worldbody>
     <body name="frame" pos="0 0 1">
-      <inertial pos="0 0 0.02570324555520756" mass="0.50461948166969839" fullinertia="0.00071703660922958626 0.0015616865748064707 0.0018345000893775728 0 -3.3881317890172014e-21 -6.7762635780344027e-21"/>
+      <inertial pos="0 0 0.02570324555520756" mass="0.50461948166969839" fullinertia="0.00071703660922958626 0.0015616865748064714 0.0018345000893775735 0 -3.3881317890172014e-21 -6.7762635780344027e-21"/>
       <joint name="frame" type="free"/>
-      <geom name="bottom_plate" class="visual" quat="1 0 0 0" type="mesh" rgba="0.08 0.08 0.09 1" mass="0" mesh="bottom_plate"/>
-      <geom name="top_plate" class="visual" pos="0 0 -2.28983e-16" quat="1 0 0 0" type="mesh" rgba="0.08 0.08 0.09 1" mass="0" mesh="top_plate"/>
-      <geom name="arm1" class="visual" pos="4.64906e-16 3.1225e-16 0" quat="1 0 0 0" type="mesh" rgba="0.08 0.08 0.09 1" mass="0" mesh="arm1"/>
-      <geom name="arm2" class="visual" pos="-4.64906e-16 3.1225e-16 0" quat="1 0 0 0" type="mesh" rgba="0.08 0.08 0.09 1" mass="0" mesh="arm2"/>
-      <geom name="arm3" class="visual" pos="4.64906e-16 -3.1225e-16 0" quat="1 0 0 0" type="mesh" rgba="0.08 0.08 0.09 1" mass="0" mesh="arm3"/>
-      <geom name="arm4" class="visual" pos="-4.3715e-16 -2.98372e-16 6.0929e-18" quat="1 0 0 0" type="mesh" rgba="0.08 0.08 0.09 1" mass="0" mesh="arm4"/>
-      <geom name="standoff1" class="visual" type="mesh" rgba="0.08 0.08 0.09 1" mass="0" mesh="standoff1"/>
-      <geom name="standoff2" class="visual" type="mesh" rgba="0.08 0.08 0.09 1" mass="0" mesh="standoff2"/>
-      <geom name="standoff3" class="visual" type="mesh" rgba="0.08 0.08 0.09 1" mass="0" mesh="standoff3"/>
-      <geom name="standoff4" class="visual" type="mesh" rgba="0.08 0.08 0.09 1" mass="0" mesh="standoff4"/>
-      <geom name="battery" class="visual" size="0.04 0.018 0.018" pos="0 0 0.0475" type="box" rgba="0.95 0.8 0.1 1" mass="0"/>
-      <geom name="fc_stack" class="visual" size="0.018 0.018 0.006" pos="0 0 0.0115" type="box" rgba="0.1 0.6 0.2 1" mass="0"/>
-      <geom name="camera" class="visual" size="0.0095 0.0095 0.0095" pos="0.0605 0 0.015" type="box" rgba="0.05 0.05 0.05 1" mass="0"/>
-      <geom name="vtx_rx" class="visual" size="0.0125 0.0125 0.005" pos="-0.0403333 0 0.015" type="box" rgba="0.2 0.3 0.7 1" mass="0"/>
-      <geom name="wiring" class="visual" size="0.07 0.021 0.0125" pos="0 0 0.015" type="box" rgba="0.18 0.18 0.2 1" mass="0"/>
-      <geom name="body_collision" class="collision" size="0.07 0.021 0.0175" pos="0 0 0.012" type="box" mass="0"/>
-      <geom name="stator1" class="visual" size="0.011 0.00925" pos="-0.0953393 -0.0643072 0.01175" type="cylinder" rgba="0.18 0.18 0.2 1" mass="0"/>
-      <geom name="prop1_collision" class="collision" size="0.0635 0.004" pos="-0.0953393 -0.0643072 0.025" type="cylinder" mass="0"/>
-      <geom name="stator2" class="visual" size="0.011 0.00925" pos="0.0953393 -0.0643072 0.01175" type="cylinder" rgba="0.18 0.18 0.2 1" mass="0"/>
-      <geom name="prop2_collision" class="collision" size="0.0635 0.004" pos="0.0953393 -0.0643072 0.025" type="cylinder" mass="0"/>
-      <geom name="stator3" class="visual" size="0.011 0.00925" pos="-0.0953393 0.0643072 0.01175" type="cylinder" rgba="0.18 0.18 0.2 1" mass="0"/>
-      <geom name="prop3_collision" class="collision" size="0.0635 0.004" pos="-0.0953393 0.0643072 0.025" type="cylinder" mass="0"/>
-      <geom name="stator4" class="visual" size="0.011 0.00925" pos="0.0953393 0.0643072 0.01175" type="cylinder" rgba="0.18 0.18 0.2 1" mass="0"/>
-      <geom name="prop4_collision" class="collision" size="0.0635 0.004" pos="0.0953393 0.0643072 0.025" type="cylinder" mass="0"/>
+      <geom name="bottom_plate" class="visual" quat="1 0 0 0" type="mesh" rgba="0.08 0.08 0.09 1" mesh="bottom_plate"/>
+      <geom name="top_plate" class="visual" pos="0 0 -2.28983e-16" quat="1 0 0 0" type="mesh" rgba="0.08 0.08 0.09 1" mesh="top_plate"/>
+      <geom name="arm1" class="visual" pos="4.64906e-16 3.1225e-16 0" quat="1 0 0 0" type="mesh" rgba="0.08 0.08 0.09 1" mesh="arm1"/>
+      <geom name="arm2" class="visual" pos="-4.64906e-16 3.1225e-16 0" quat="1 0 0 0" type="mesh" rgba="0.08 0.08 0.09 1" mesh="arm2"/>
+      <geom name="arm3" class="visual" pos="4.64906e-16 -3.1225e-16 0" quat="1 0 0 0" type="mesh" rgba="0.08 0.08 0.09 1" mesh="arm3"/>
+      <geom name="arm4" class="visual" pos="-4.3715e-16 -2.98372e-16 6.0929e-18" quat="1 0 0 0" type="mesh" rgba="0.08 0.08 0.09 1" mesh="arm4"/>
+      <geom name="standoff1" class="visual" type="mesh" rgba="0.08 0.08 0.09 1" mesh="standoff1"/>
+      <geom name="standoff2" class="visual" type="mesh" rgba="0.08 0.08 0.09 1" mesh="standoff2"/>
+      <geom name="standoff3" class="visual" type="mesh" rgba="0.08 0.08 0.09 1" mesh="standoff3"/>
+      <geom name="standoff4" class="visual" type="mesh" rgba="0.08 0.08 0.09 1" mesh="standoff4"/>
+      <geom name="battery" class="visual" size="0.04 0.018 0.018" pos="0 0 0.0475" type="box" rgba="0.95 0.8 0.1 1"/>
+      <geom name="fc_stack" class="visual" size="0.018 0.018 0.006" pos="0 0 0.0115" type="box" rgba="0.1 0.6 0.2 1"/>
+      <geom name="camera" class="visual" size="0.0095 0.0095 0.0095" pos="0.0605 0 0.015" type="box" rgba="0.05 0.05 0.05 1"/>
+      <geom name="vtx_rx" class="visual" size="0.0125 0.0125 0.005" pos="-0.0403333 0 0.015" type="box" rgba="0.2 0.3 0.7 1"/>
+      <geom name="wiring" class="visual" size="0.07 0.021 0.0125" pos="0 0 0.015" type="box" rgba="0.18 0.18 0.2 1"/>
+      <geom name="body_collision" class="collision" size="0.07 0.021 0.0175" pos="0 0 0.012" type="box"/>
+      <geom name="stator1" class="visual" size="0.011 0.00925" pos="-0.0953393 -0.0643072 0.01175" type="cylinder" rgba="0.18 0.18 0.2 1"/>
+      <geom name="prop1_collision" class="collision" size="0.0635 0.004" pos="-0.0953393 -0.0643072 0.025" type="cylinder"/>
+      <geom name="stator2" class="visual" size="0.011 0.00925" pos="0.0953393 -0.0643072 0.01175" type="cylinder" rgba="0.18 0.18 0.2 1"/>
+      <geom name="prop2_collision" class="collision" size="0.0635 0.004" pos="0.0953393 -0.0643072 0.025" type="cylinder"/>
+      <geom name="stator3" class="visual" size="0.011 0.00925" pos="-0.0953393 0.0643072 0.01175" type="cylinder" rgba="0.18 0.18 0.2 1"/>
+      <geom name="prop3_collision" class="collision" size="0.0635 0.004" pos="-0.0953393 0.0643072 0.025" type="cylinder"/>
+      <geom name="stator4" class="visual" size="0.011 0.00925" pos="0.0953393 0.0643072 0.01175" type="cylinder" rgba="0.18 0.18 0.2 1"/>
+      <geom name="prop4_collision" class="collision" size="0.0635 0.004" pos="0.0953393 0.0643072 0.025" type="cylinder"/>
       <site name="imu" size="0.004" pos="0 0 0.0245138"/>
       <camera name="fpv" quat="-0.353553 -0.612372 0.612372 0.353553" pos="0.0725 0 0.015" fovy="120"/>
       <camera name="chase" quat="0.567307 0.422094 -0.422094 -0.567307" pos="-1.2 0 0.45" mode="track" fovy="60"/>
       <body name="rotor1" pos="-0.0953393 -0.0643072 0.01579">
         <inertial pos="0 0 0" mass="0.0172" fullinertia="4.0865553600330578e-06 4.0865553600330578e-06 6.8630227634285198e-06 0 0 0"/>
         <joint name="rotor1" axis="0 0 -1"/>
-        <geom name="bell1" class="visual" size="0.01375 0.006475" pos="0 0 -0.00126497" type="cylinder" rgba="0.55 0.1 0.1 1" mass="0"/>
-        <geom name="prop1" class="visual" size="0.0635 0.0015" pos="0 0 0.00921003" type="cylinder" rgba="0.1 0.5 0.95 0.35" mass="0"/>
-        <geom name="blade1" class="visual" size="0.061595 0.007 0.002" pos="0 0 0.00921003" type="box" rgba="0.1 0.5 0.95 1" mass="0"/>
+        <geom name="bell1" class="visual" size="0.01375 0.006475" pos="0 0 -0.00126497" type="cylinder" rgba="0.55 0.1 0.1 1"/>
+        <geom name="prop1" class="visual" size="0.0635 0.0015" pos="0 0 0.00921003" type="cylinder" rgba="0.1 0.5 0.95 0.35"/>
+        <geom name="blade1" class="visual" size="0.061595 0.007 0.002" pos="0 0 0.00921003" type="box" rgba="0.1 0.5 0.95 1"/>
         <site name="rotor1" pos="0 0 0.00921003"/>
       </body>
       <body name="rotor2" pos="0.0953393 -0.0643072 0.01579">
         <inertial pos="0 0 0" mass="0.0172" fullinertia="4.0865553600330578e-06 4.0865553600330578e-06 6.8630227634285198e-06 0 0 0"/>
         <joint name="rotor2"/>
-        <geom name="bell2" class="visual" size="0.01375 0.006475" pos="0 0 -0.00126497" type="cylinder" rgba="0.55 0.1 0.1 1" mass="0"/>
-        <geom name="prop2" class="visual" size="0.0635 0.0015" pos="0 0 0.00921003" type="cylinder" rgba="0.95 0.55 0.1 0.35" mass="0"/>
-        <geom name="blade2" class="visual" size="0.061595 0.007 0.002" pos="0 0 0.00921003" type="box" rgba="0.95 0.55 0.1 1" mass="0"/>
+        <geom name="bell2" class="visual" size="0.01375 0.006475" pos="0 0 -0.00126497" type="cylinder" rgba="0.55 0.1 0.1 1"/>
+        <geom name="prop2" class="visual" size="0.0635 0.0015" pos="0 0 0.00921003" type="cylinder" rgba="0.95 0.55 0.1 0.35"/>
+        <geom name="blade2" class="visual" size="0.061595 0.007 0.002" pos="0 0 0.00921003" type="box" rgba="0.95 0.55 0.1 1"/>
         <site name="rotor2" pos="0 0 0.00921003"/>
       </body>
       <body name="rotor3" pos="-0.0953393 0.0643072 0.01579">
         <inertial pos="0 0 0" mass="0.0172" fullinertia="4.0865553600330578e-06 4.0865553600330578e-06 6.8630227634285206e-06 0 0 0"/>
         <joint name="rotor3"/>
-        <geom name="bell3" class="visual" size="0.01375 0.006475" pos="0 0 -0.00126497" type="cylinder" rgba="0.55 0.1 0.1 1" mass="0"/>
-        <geom name="prop3" class="visual" size="0.0635 0.0015" pos="0 0 0.00921003" type="cylinder" rgba="0.95 0.55 0.1 0.35" mass="0"/>
-        <geom name="blade3" class="visual" size="0.061595 0.007 0.002" pos="0 0 0.00921003" type="box" rgba="0.95 0.55 0.1 1" mass="0"/>
+        <geom name="bell3" class="visual" size="0.01375 0.006475" pos="0 0 -0.00126497" type="cylinder" rgba="0.55 0.1 0.1 1"/>
+        <geom name="prop3" class="visual" size="0.0635 0.0015" pos="0 0 0.00921003" type="cylinder" rgba="0.95 0.55 0.1 0.35"/>
+        <geom name="blade3" class="visual" size="0.061595 0.007 0.002" pos="0 0 0.00921003" type="box" rgba="0.95 0.55 0.1 1"/>
         <site name="rotor3" pos="0 0 0.00921003"/>
       </body>
       <body name="rotor4" pos="0.0953393 0.0643072 0.01579">
         <inertial pos="0 0 0" mass="0.0172" fullinertia="4.0865553600330578e-06 4.0865553600330578e-06 6.8630227634285206e-06 0 0 0"/>
         <joint name="rotor4" axis="0 0 -1"/>
-        <geom name="bell4" class="visual" size="0.01375 0.006475" pos="0 0 -0.00126497" type="cylinder" rgba="0.55 0.1 0.1 1" mass="0"/>
-        <geom name="prop4" class="visual" size="0.0635 0.0015" pos="0 0 0.00921003" type="cylinder" rgba="0.1 0.5 0.95 0.35" mass="0"/>
-        <geom name="blade4" class="visual" size="0.061595 0.007 0.002" pos="0 0 0.00921003" type="box" rgba="0.1 0.5 0.95 1" mass="0"/>
+        <geom name="bell4" class="visual" size="0.01375 0.006475" pos="0 0 -0.00126497" type="cylinder" rgba="0.55 0.1 0.1 1"/>
+        <geom name="prop4" class="visual" size="0.0635 0.0015" pos="0 0 0.00921003" type="cylinder" rgba="0.1 0.5 0.95 0.35"/>
+        <geom name="blade4" class="visual" size="0.061595 0.007 0.002" pos="0 0 0.00921003" type="box" rgba="0.1 0.5 0.95 1"/>
         <site name="rotor4" pos="0 0 0.00921003"/>
       </body>
     </body>
