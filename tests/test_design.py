@@ -47,21 +47,46 @@ def test_analytic_plant_matches_mjd_transitionFD(name):
     assert fd[0, j] / tau_x[j] == pytest.approx(1.0 / plants.inertia[0], rel=0.03)
 
 
+@pytest.fixture(scope="module")
+def hs200_cli(tmp_path_factory):
+    """``racemj design HS200 --json``, run once for the module: (exit code, parsed JSON)."""
+    import contextlib
+    import io
+    import json
+
+    from racemj.cli import main
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        rc = main(["design", "HS200", "--json"])
+    return rc, json.loads(buf.getvalue())
+
+
+def _check_misses(d: dict, req) -> None:
+    """Each loop's ``pass`` and ``misses`` agree with the requirement ranges they were judged by."""
+    for loop, row in d["loops"].items():
+        assert row["pass"] == (not row["misses"])
+        lr = req.of(loop)
+        rise = row["rise_time_s"]
+        in_range = lr.rise_time[0] <= rise <= lr.rise_time[1]
+        assert in_range == (not any(m.startswith("rise_time_s") for m in row["misses"]))
+        gm_ok = row["gain_margin_db"] is None or row["gain_margin_db"] >= lr.gain_margin_db
+        assert gm_ok == (not any(m.startswith("gain_margin") for m in row["misses"]))
+
+
 def test_results_list_exactly_the_misses(sy250):
-    vehicle, sim, result = sy250
-    req = result.requirements
-    for name in ("NSY230", "HS200"):
-        other = design_airframe(load_vehicle(name), req)
-        for r in (result, other):
-            d = r.as_dict()
-            for loop, row in d["loops"].items():
-                assert row["pass"] == (not row["misses"])
-                lr = req.of(loop)
-                rise = row["rise_time_s"]
-                in_range = lr.rise_time[0] <= rise <= lr.rise_time[1]
-                assert in_range == (not any(m.startswith("rise_time_s") for m in row["misses"]))
-                gm_ok = row["gain_margin_db"] is None or row["gain_margin_db"] >= lr.gain_margin_db
-                assert gm_ok == (not any(m.startswith("gain_margin") for m in row["misses"]))
+    _, _, result = sy250
+    _check_misses(result.as_dict(), result.requirements)
+
+
+def test_cli_results_list_exactly_the_misses(hs200_cli):
+    _check_misses(hs200_cli[1], load_requirements())  # the CLI judged HS200 by the default requirements
+
+
+@pytest.mark.slow
+def test_results_list_exactly_the_misses_nsy230(sy250):
+    _, _, result = sy250
+    _check_misses(design_airframe(load_vehicle("NSY230"), result.requirements).as_dict(), result.requirements)
 
 
 def _step_info(t, y, final):
@@ -299,13 +324,8 @@ def test_bad_input_errors(tmp_path):
         Simulator(load_vehicle("SY250"), gains=load_gains(g))
 
 
-def test_cli_json(capsys):
-    from racemj.cli import main
-
-    rc = main(["design", "HS200", "--json"])
-    import json
-
-    out = json.loads(capsys.readouterr().out)
+def test_cli_json(hs200_cli):
+    rc, out = hs200_cli
     assert set(out["loops"]) >= {"rate_roll", "att_roll", "pos_x", "alt"}
     assert rc == (0 if out["pass"] else 1)
     for row in out["loops"].values():
