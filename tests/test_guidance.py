@@ -369,3 +369,98 @@ def test_altitude_reference_follows_the_leg_between_waypoint_altitudes():
     pilot_update(15.0, 0.0, 2.0, 15.0, 0.0, 2.0, 1, track.waypoints_W, track.gate_array(),
                  turn_speeds(track, p), p.as_array(), 0.01, out)
     assert out[OUT_Z_REF] == pytest.approx(4.0)  # past Z_LEAD of the leg: the target's altitude
+
+
+# --- the limit pilot's per-tick law against a plain-Python reference over random states -------------------------
+
+@pytest.fixture(scope="module")
+def limit_run():
+    """SY250's limit pilot on ``split_s`` (stacked gates, oblique gates, climbs: every branch of the law) with the
+    targets, turn speeds and stacked flags its run flies with."""
+    from racemj.guidance.limit import derive_limits, limit_gains, limit_pilot
+    from racemj.sim.models import gains_for
+    from racemj.sim.simulator import Simulator
+    from racemj.vehicle import load_vehicle
+
+    vehicle = load_vehicle("SY250")
+    gains = gains_for(vehicle)
+    params = limit_pilot(vehicle, gains)
+    track = load_track("split_s")
+    sim = Simulator(vehicle, gains=limit_gains(vehicle, gains), pilot=params, track=track)
+    return track, params, sim, derive_limits(vehicle, gains).brake_drag
+
+
+def _random_pilot_state(rng, track, targets, params):
+    """A position, the previous tick's position and the pilot's memory: near the target (eq 8), crossing the target
+    gate's plane inside or beside its opening, along the leg to it, or anywhere over the track."""
+    n = len(targets)
+    target = int(rng.integers(n))
+    gate = track.gate_at(target)
+    kind = rng.choice(["near", "gate", "leg", "anywhere"], p=[0.2, 0.3, 0.3, 0.2])
+    v = rng.normal(scale=10.0, size=3) * [1, 1, 0.2]
+    if kind == "gate" and gate is not None:
+        side = rng.uniform(-0.8, 0.8) * gate.width * rng.choice([1.0, 2.0])
+        up = rng.uniform(-0.8, 0.8) * gate.height * rng.choice([1.0, 2.0])
+        base = gate.center_W + side * gate.left_W + [0, 0, up]
+        p_prev = base - rng.uniform(0.01, 0.3) * gate.normal_W
+        p = base + rng.uniform(-0.05, 0.3) * gate.normal_W
+    else:
+        if kind == "near":
+            p = targets[target] + [*rng.uniform(-0.4, 0.4, 2), rng.uniform(-0.5, 0.5)]
+        elif kind == "leg":
+            a, b = targets[(target - 1) % n], targets[target]
+            p = a + rng.uniform(0, 1) * (b - a) + rng.normal(scale=[1.0, 1.0, 0.6])
+        else:
+            lo, hi = targets.min(axis=0) - 3, targets.max(axis=0) + 3
+            p = rng.uniform(lo, hi)
+        p_prev = p - v * 0.01
+    memory = dict(psi=rng.uniform(-PI, PI), speed=rng.uniform(0.0, 1.05 * params.top_speed),
+                  z_ref=rng.uniform(targets[:, 2].min() - 0.5, targets[:, 2].max() + 0.5))
+    return target, p, p_prev, memory
+
+
+@pytest.mark.parametrize("with_drag", [False, True])
+def test_limit_pilot_tick_equals_the_plain_python_reference(limit_run, with_drag):
+    """200 random states: the compiled pilot step with the limit pilot's parameters (racing-line targets, braking
+    lead, oblique-gate and vertical braking, climb limit, stacked-gate hold; with ``with_drag`` also the drag-aided
+    braking profile) gives the reference law's target, event, nose, velocity, altitude, speed and distance.
+
+    Tolerance 1e-12: the two evaluate the same closed forms (atan2, √, exp) in a different order (numpy vectors,
+    complex-number angle wrapping), rounding-level apart; any wrong term moves a result by far more."""
+    from dataclasses import asdict, replace
+
+    from racemj.guidance.laws import BRAKE_EXPONENT_MAX, OBLIQUE_TOLERANCE
+    from racemj.guidance.pilot import CLIMB_LEG_M, STACK_ALIGN, STACK_HOLD_M, Z_LEAD, pilot_step
+    from racemj.tracks.track import GATE_CX, GATE_CY, GATE_CZ, GATE_HAS, GATE_HEIGHT, GATE_WIDTH, GATE_YAW
+    from reference_laws import waypoint_pilot_reference
+
+    track, params, sim, brake_drag = limit_run
+    if with_drag:
+        params = replace(params, brake_drag=brake_drag)
+    targets, gates, v_turn, stacked = sim.targets, sim.gates, sim.v_turn, sim.stacked
+    cols = dict(cx=GATE_CX, cy=GATE_CY, cz=GATE_CZ, has=GATE_HAS, width=GATE_WIDTH, height=GATE_HEIGHT, yaw=GATE_YAW)
+    consts = dict(Z_LEAD=Z_LEAD, STACK_HOLD_M=STACK_HOLD_M, CLIMB_LEG_M=CLIMB_LEG_M, STACK_ALIGN=STACK_ALIGN,
+                  OBLIQUE_TOLERANCE=OBLIQUE_TOLERANCE, BRAKE_EXPONENT_MAX=BRAKE_EXPONENT_MAX)
+    prm, pa = asdict(params), params.as_array()
+    rng = np.random.default_rng(20261219 + with_drag)
+    seen = {key: 0 for key in ("event1", "event2", "event3", "stack_hold", "oblique", "vertical", "climb_limited",
+                               "braking", "accelerating")}
+    dt = 0.01
+    out = np.zeros(OUT_SIZE)
+    for _ in range(200):
+        target, p, p_prev, memory = _random_pilot_state(rng, track, targets, params)
+        pilot_reset(out, memory["psi"], memory["speed"], memory["z_ref"])
+        got = pilot_step(*p, *p_prev, target, targets, gates, v_turn, stacked, pa, dt, out)
+        ref = waypoint_pilot_reference(p, p_prev, target, targets, gates, cols, v_turn, stacked, prm, consts, dt,
+                                       memory)
+        assert (got, int(out[OUT_EVENT])) == (ref.target, ref.event), (target, p.tolist(), p_prev.tolist())
+        assert wrap_angle(out[OUT_PSI_REF] - ref.psi_ref) == pytest.approx(0.0, abs=1e-12)
+        np.testing.assert_allclose(out[[OUT_VX, OUT_VY, OUT_Z_REF, OUT_SPEED, OUT_DIST]],
+                                   [*ref.v_cmd, ref.z_ref, ref.speed, ref.dist], rtol=1e-12, atol=1e-12,
+                                   err_msg=f"target {target} p {p.tolist()} memory {memory}")
+        seen[f"event{ref.event}"] = seen.get(f"event{ref.event}", 0) + 1
+        for note in ref.notes:
+            seen[note] = seen.get(note, 0) + 1
+    # every branch of the law was taken (the drag profile too, where asked for)
+    assert min(seen[key] for key in seen if key != "event0") >= 5, seen
+    assert seen.get("drag", 0) == (200 if with_drag else 0)

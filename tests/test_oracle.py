@@ -1,8 +1,11 @@
-"""Oracles for the compiled fast path: plain-Python references of the propulsion step and the cascade tick.
+"""Oracles for the compiled fast path: plain-Python references of the propulsion step, the control laws and the
+cascade tick.
 
 As MuJoCo's ``rollout_test.py`` checks ``rollout`` against a Python loop, these tests check the compiled
-step against references written here from the closed forms (scipy root finders instead of the kernel's
+step against references written from the closed forms (scipy root finders instead of the kernel's
 closed forms and Newton iterations, numpy rotations instead of scalar entries), over many random states.
+The control laws' references — PID, allocation and mixer, attitude loop, acceleration → attitude — are in
+``tests/reference_laws.py``; the cascade's reference wires those, so no compiled law checks itself.
 They also hold the battery-loop requirements: an implicit, non-ringing pack voltage for any internal
 resistance from 0.01 to 0.3 Ω, and the ESC current limit.
 """
@@ -15,16 +18,30 @@ from dataclasses import replace
 import numpy as np
 import pytest
 from scipy.optimize import brentq
+from scipy.spatial.transform import Rotation
 
+# the compiled subjects; the laws they are checked against are in tests/reference_laws.py
 from racemj.control import cascade
 from racemj.control.allocation import mix
 from racemj.control.attitude import attitude_error_rates, thrust_vector_to_attitude
-from racemj.control.gains import ALT, ATT_ROLL, POS_X, POS_Y, RATE_PITCH, RATE_ROLL, RATE_YAW
-from racemj.control.pid import pid_step
+from racemj.control.gains import ALT, ATT_PITCH, ATT_ROLL, ATT_YAW, POS_X, POS_Y, RATE_PITCH, RATE_ROLL, RATE_YAW
+from racemj.control.pid import AW_MODE as PID_AW_MODE, DSTATE, I_LIMIT as PID_I_LIMIT, INIT, INTEG
+from racemj.control.pid import KD as PID_KD, KI as PID_KI, OUT_MAX as PID_OUT_MAX, OUT_MIN as PID_OUT_MIN
+from racemj.control.pid import PID_STATE_SIZE, PREV, PIDGains, pid_step, pid_step_angle
+from racemj.conventions import GRAVITY
 from racemj.sim import kernel
 from racemj.sim.simulator import Simulator
 from racemj.sim.state import STATE, Mode
 from racemj.vehicle import load_vehicle
+from reference_laws import (
+    PIDLaw,
+    allocation_reference,
+    attitude_rates_reference,
+    euler_zyx,
+    mix_reference,
+    rot_zyx,
+    tilt_reference,
+)
 
 RNG_SEED = 20261215
 
@@ -187,42 +204,216 @@ def test_compiled_propulsion_step_equals_the_plain_python_reference(r_int, i_lim
         np.testing.assert_allclose(q_new, q_ref, rtol=1e-11, atol=1e-11 * np.max(np.abs(q_ref)))
 
 
-# ------------------------------------------------------------------ plain-Python cascade reference
-def reference_cascade(k, sim, s, cmd, mode, qpos, qvel, pid):
-    """The cascade's wiring in Python: dividers, references, limits and the throttle inversion written out."""
-    p = sim.P[0]
+# ------------------------------------------------------------------ the control laws against their references
+# The references (tests/reference_laws.py) are written from the laws the spec and the docstrings state, in numpy
+# and scipy; the compiled functions are the subjects. Tolerances: the references evaluate the same closed forms in a
+# different order (numpy matrices, scipy's Euler angles and root finder), so they agree to rounding, ~1e-15
+# relative per operation; 1e-12 leaves room for the few dozen operations of a step and for a PID's state carried
+# over a sequence of steps, and is still far below any wrong gain, sign or limit (those move results by >1e-3).
+def _random_pid_row(rng, dt_max):
+    """A gains row with every option of the law drawn at random (limits finite or not, integrator and derivative
+    present or not, derivative on error or measurement, each anti-windup mode)."""
+    limit = rng.uniform(0.3, 5.0)
+    back_calc = rng.random() < 0.3
+    g = PIDGains(kp=rng.uniform(0.0, 4.0), ki=0.0 if rng.random() < 0.2 else rng.uniform(0.5, 40.0),
+                 kd=0.0 if rng.random() < 0.2 else rng.uniform(1e-3, 0.5), n=rng.uniform(5.0, 500.0),
+                 out_min=-limit * rng.uniform(0.3, 1.0) if rng.random() < 0.9 else -math.inf,
+                 out_max=limit if rng.random() < 0.9 else math.inf,
+                 i_limit=rng.uniform(0.05, 2.0) if rng.random() < 0.7 else math.inf,
+                 d_on_measurement=bool(rng.random() < 0.5),
+                 anti_windup="back_calculation" if back_calc else str(rng.choice(["clamp", "none"])),
+                 # the docstring's bleed kb·dt·(u_sat − u); the code caps kb·dt at 1, which the docstring does not
+                 # say: drawn where the two agree (kb·dt ≤ 1, see the report of issue 19)
+                 kb=rng.uniform(0.0, 1.0 / dt_max) if back_calc else 0.0)
+    return g.as_row()
+
+
+def _consistent_pid_state(rng, row):
+    """A state the law can reach: |I| ≤ i_limit, I = 0 without an integrator, D = 0 without a derivative."""
+    s = np.zeros(PID_STATE_SIZE)
+    if rng.random() < 0.85:  # else a freshly reset state
+        s[INTEG] = 0.0 if row[PID_KI] == 0.0 else float(np.clip(rng.normal(scale=0.5), -row[PID_I_LIMIT],
+                                                                 row[PID_I_LIMIT]))
+        s[DSTATE] = 0.0 if row[PID_KD] == 0.0 else rng.normal(scale=0.5)
+        s[PREV] = rng.normal(scale=0.5)
+        s[INIT] = 1.0
+    return s
+
+
+@pytest.mark.parametrize("angle", [False, True])
+def test_pid_step_equals_the_reference_law(angle):
+    """Random gains, 60-step sequences of random setpoints and measurements (jumps, resets, a changing sample
+    time): output and state of the compiled PID equal the reference law's at every step."""
+    rng = np.random.default_rng(RNG_SEED + 7 + angle)
+    compiled = pid_step_angle if angle else pid_step
+    seen = dict(saturated=0, clamp_held=0, bled=0, i_limited=0, first_steps=0, steps=0)
+    for _ in range(80):
+        dts = rng.choice([0.001, 0.002, 0.01], size=2, replace=False)
+        row = _random_pid_row(rng, float(np.max(dts)))
+        law = PIDLaw(row, angle=angle)
+        state = _consistent_pid_state(rng, row)
+        ref_state = state.copy()
+        r = rng.uniform(-3.0, 3.0)
+        for k in range(60):
+            if rng.random() < 0.15:  # a setpoint jump
+                r = rng.uniform(-3.0, 3.0) if not angle else rng.uniform(-math.pi, math.pi)
+            y = r + rng.normal(scale=rng.choice([0.05, 0.5, 3.0]))
+            if angle:
+                y = float(np.mod(y + math.pi, 2 * math.pi) - math.pi)
+            if rng.random() < 0.03:  # a reset (pid_reset zeroes the row)
+                state[:] = 0.0
+                ref_state[:] = 0.0
+            dt = float(dts[0] if rng.random() < 0.9 else dts[1])
+            seen["first_steps"] += ref_state[INIT] == 0.0
+            i_before = ref_state[INTEG]
+            u_ref = law.step(ref_state, r, y, dt)
+            u = compiled(row, state, r, y, dt)
+            assert u == pytest.approx(u_ref, rel=1e-12, abs=1e-12), (k, row.tolist())
+            np.testing.assert_allclose(state[[INTEG, DSTATE, PREV, INIT]], ref_state[[INTEG, DSTATE, PREV, INIT]],
+                                       rtol=1e-12, atol=1e-12, err_msg=f"step {k} gains {row.tolist()}")
+            seen["steps"] += 1
+            seen["saturated"] += u_ref in (row[PID_OUT_MIN], row[PID_OUT_MAX])
+            e = r - y
+            held = ref_state[INTEG] == i_before and e != 0
+            seen["clamp_held"] += row[PID_AW_MODE] == 1.0 and row[PID_KI] > 0 and held
+            seen["bled"] += row[PID_AW_MODE] == 2.0 and u_ref in (row[PID_OUT_MIN], row[PID_OUT_MAX])
+            seen["i_limited"] += abs(ref_state[INTEG]) == row[PID_I_LIMIT]
+    # every branch of the law was exercised, many times
+    assert min(seen.values()) > 50, seen
+
+
+@pytest.fixture(scope="module")
+def frames():
+    """Three frames of the three families: symmetric SY, stretched NSY, and HS (unequal arms, hovers unequally)."""
+    return {name: Simulator(load_vehicle(name)) for name in ("SY250", "NSY230", "HS230")}
+
+
+def _reference_mixer(sim):
+    """B from the compiled model's geometry (motor positions about the computed centre of mass, spins, k_Q/k_T),
+    and its inverse."""
+    g, p = sim.geometry, sim.P[0]
+    B = allocation_reference(g.rotor_B - g.com_B, g.spin, p["k_q"] / p["k_t"])
+    return B, np.linalg.inv(B)
+
+
+@pytest.mark.parametrize("name", ["SY250", "NSY230", "HS230"])
+def test_mixer_equals_the_reference_saturation_rule(frames, name):
+    """The allocation from geometry, and the mixer's priorities (roll/pitch, then yaw, then collective) over 400
+    random wrenches of which most saturate: thrusts and the saturation flag as the reference's; the wrench the
+    compiled thrusts make (B·T, an independent check of the rule) keeps roll/pitch scaled by λ, yaw by μ."""
+    sim = frames[name]
+    B, M = _reference_mixer(sim)
+    np.testing.assert_allclose(sim.allocation, B, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(sim.mixer, M, rtol=1e-12, atol=1e-12 * np.max(np.abs(M)))
+    rng = np.random.default_rng(RNG_SEED + len(name))
+    hover = sim.geometry.mass * GRAVITY / 4
+    arm = float(np.max(np.abs(sim.geometry.rotor_B[:, :2] - sim.geometry.com_B[:2])))
+    kq_kt = sim.P[0]["k_q"] / sim.P[0]["k_t"]
+    seen = dict(fits=0, roll_pitch_scaled=0, yaw_scaled=0, collective_moved=0)
+    out = np.zeros(4)
+    for _ in range(400):
+        t_max = hover * rng.uniform(1.5, 5.0)
+        t_min = t_max * rng.uniform(0.0, 0.15)
+        torque_scale = rng.choice([0.05, 0.5, 1.5])  # from well inside the torque authority to far beyond it
+        w = np.array([rng.uniform(0.0, 4.4 * t_max) * rng.choice([0.1, 1.0]),
+                      *(t_max * arm * torque_scale * rng.uniform(-1.0, 1.0, 2)),
+                      t_max * kq_kt * 2.0 * torque_scale * rng.uniform(-1.0, 1.0)])
+        ref = mix_reference(w, M, t_min, t_max)
+        saturated = mix(w, sim.mixer, t_min, t_max, out)
+        np.testing.assert_allclose(out, ref.thrusts, rtol=0, atol=1e-9 * t_max, err_msg=f"{name} w={w.tolist()}")
+        assert bool(saturated) == ref.saturated, (name, w.tolist(), t_min, t_max)
+        assert np.all(out >= t_min - 1e-12 * t_max) and np.all(out <= t_max + 1e-12 * t_max)
+        achieved = B @ out
+        np.testing.assert_allclose(achieved, [ref.collective, ref.lam * w[1], ref.lam * w[2], ref.mu * w[3]],
+                                   rtol=0, atol=1e-9 * t_max * max(1.0, arm))
+        seen["fits"] += not ref.saturated
+        seen["roll_pitch_scaled"] += ref.lam < 1.0
+        seen["yaw_scaled"] += ref.lam == 1.0 and ref.mu < 1.0
+        seen["collective_moved"] += ref.lam == 1.0 and ref.mu == 1.0 and ref.collective != w[0]
+    assert min(seen.values()) > 30, seen
+
+
+def test_attitude_loop_equals_the_reference_law(sim):
+    """ZYX angles (scipy's), a PID per angle with wrapped errors, Euler rates → body rates from ``Rᵀ Ṙ``: 300 random
+    attitudes (tilts to 80°, every heading, q or −q), references across the ±π seam, random gains and states."""
+    rng = np.random.default_rng(RNG_SEED + 11)
+    out = np.zeros(3)
+    for _ in range(300):
+        rpy = [rng.uniform(-1.4, 1.4), rng.uniform(-1.4, 1.4), rng.uniform(-math.pi, math.pi)]
+        x, y, z, w = Rotation.from_euler("ZYX", rpy[::-1]).as_quat()
+        q = np.array([w, x, y, z]) * rng.choice([-1.0, 1.0]) * rng.uniform(0.9, 1.1)  # the law normalises
+        refs = [rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-math.pi, math.pi)]
+        dt = float(rng.choice([0.002, 0.004]))
+        rows = np.array([_random_pid_row(rng, dt) for _ in range(3)])
+        states = np.array([_consistent_pid_state(rng, row) for row in rows])
+        ref_states = states.copy()
+        expected = attitude_rates_reference(q, refs, [PIDLaw(row, angle=True) for row in rows], ref_states, dt)
+        attitude_error_rates(q, *refs, rows, states, dt, out)
+        np.testing.assert_allclose(out, expected, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(states[:, :4], ref_states[:, :4], rtol=1e-12, atol=1e-12)
+
+
+def test_acceleration_to_attitude_equals_the_reference_law():
+    """``thrust_vector_to_attitude``: roll and pitch whose body z is the tilt-limited ``a + g e_z`` (the reference's
+    rotation matrix checks it), and the collective |f|, over random accelerations, headings and tilt limits."""
+    rng = np.random.default_rng(RNG_SEED + 13)
+    for _ in range(300):
+        a = rng.normal(scale=[15.0, 15.0, 8.0])
+        yaw, max_tilt = rng.uniform(-math.pi, math.pi), rng.uniform(0.2, 1.4)
+        got = thrust_vector_to_attitude(a, yaw, max_tilt)
+        expected = tilt_reference(a, yaw, max_tilt)
+        np.testing.assert_allclose(got, expected, rtol=1e-12, atol=1e-12)
+        z_B = rot_zyx(got[0], got[1], yaw)[:, 2]
+        assert math.acos(min(1.0, z_B[2])) <= max_tilt + 1e-12  # within the tilt limit
+        f = np.array([a[0], a[1], a[2] + GRAVITY])
+        if f[2] > 0 and math.hypot(f[0], f[1]) <= f[2] * math.tan(max_tilt):
+            np.testing.assert_allclose(z_B * got[2], f, rtol=1e-12, atol=1e-12)  # untouched: exactly a + g e_z
+
+
+def reference_cascade(k, sim, p, s, cmd, mode, qpos, qvel, pid):
+    """The cascade tick from the reference laws: dividers, references, limits, the PIDs, the attitude loop, the
+    mixer and the throttle inversion written out (no compiled law is called)."""
     gains = sim.gain_rows
+    _, M = _reference_mixer(sim)
     dt = p["dt"]
     out = {}
     if mode == Mode.THROTTLE:
         out["throttle"] = np.clip(cmd, 0, 1)
         return out
+
+    def pid_law(row, r, y, dt_loop):
+        return PIDLaw(gains[row]).step(pid[row], r, y, dt_loop)
+
     acc = s["acc_des"].copy()
     att = s["att_ref"].copy()
     rate = s["rate_ref"].copy()
     wrench = s["wrench"].copy()
-    z_ref, yaw_ref = cmd[2], cmd[3]
-    if mode in (Mode.VELOCITY, Mode.POSITION):
+    if mode == Mode.PILOT:  # the waypoint pilot wrote the outer references
+        vel_cmd, z_ref, yaw_ref = s["vel_cmd"][:2], s["z_ref"], s["yaw_ref"]
+    else:
+        vel_cmd, z_ref, yaw_ref = cmd[0:2], cmd[2], cmd[3]
+    if mode >= Mode.VELOCITY:
         if k % p["n_pos"] == 0:
             if mode == Mode.POSITION:
                 com = qpos[0:3] + _rot(qpos[3:7]) @ p["com_B"]
-                acc[0] = pid_step.py_func(gains[POS_X], pid[POS_X], cmd[0], com[0], p["n_pos"] * dt)
-                acc[1] = pid_step.py_func(gains[POS_Y], pid[POS_Y], cmd[1], com[1], p["n_pos"] * dt)
+                acc[0] = pid_law(POS_X, cmd[0], com[0], p["n_pos"] * dt)
+                acc[1] = pid_law(POS_Y, cmd[1], com[1], p["n_pos"] * dt)
             else:
-                acc[0:2] = p["velocity_gain"] * (cmd[0:2] - qvel[0:2])
+                acc[0:2] = p["velocity_gain"] * (vel_cmd - qvel[0:2])
             att[2] = yaw_ref
         if k % p["n_alt"] == 0:
-            acc[2] = pid_step.py_func(gains[ALT], pid[ALT], z_ref, qpos[2], p["n_alt"] * dt)
+            acc[2] = pid_law(ALT, z_ref, qpos[2], p["n_alt"] * dt)
     if k % p["n_att"] == 0:
         if mode >= Mode.VELOCITY:
-            att[0], att[1], f = thrust_vector_to_attitude.py_func(acc, att[2], p["max_tilt"])
+            heading = euler_zyx(qpos[3:7])[2] if p["tilt_present_heading"] == 1 else att[2]
+            att[0], att[1], f = tilt_reference(acc, heading, p["max_tilt"])
             wrench[0] = p["mass"] * f
         elif mode == Mode.ATTITUDE:
             att[:] = cmd[0:3]
             wrench[0] = cmd[3]
         if mode >= Mode.ATTITUDE:
-            attitude_error_rates.py_func(qpos[3:7], att[0], att[1], att[2], gains[ATT_ROLL:ATT_ROLL + 3],
-                                         pid[ATT_ROLL:ATT_ROLL + 3], p["n_att"] * dt, rate)
+            laws = [PIDLaw(gains[row], angle=True) for row in (ATT_ROLL, ATT_PITCH, ATT_YAW)]
+            rate[:] = attitude_rates_reference(qpos[3:7], att, laws, pid[ATT_ROLL:ATT_ROLL + 3], p["n_att"] * dt)
     tcmd = s["thrust_cmd"].copy()
     thr = s["throttle"].copy()
     if k % p["n_rate"] == 0:
@@ -230,7 +421,7 @@ def reference_cascade(k, sim, s, cmd, mode, qpos, qvel, pid):
             rate[:] = cmd[0:3]
             wrench[0] = cmd[3]
         for axis, row in enumerate((RATE_ROLL, RATE_PITCH, RATE_YAW)):
-            wrench[1 + axis] = pid_step.py_func(gains[row], pid[row], rate[axis], qvel[3 + axis], p["n_rate"] * dt)
+            wrench[1 + axis] = pid_law(row, rate[axis], qvel[3 + axis], p["n_rate"] * dt)
         # per-rotor inflow effectiveness, thrust limits from the steady motor model with the current limit
         w = qvel[6:10]
         eff = np.where(w < 100, 1.0, np.clip(s["thrust"] / (p["k_t"] * np.maximum(w, 1e-9) ** 2), 0.2, 2.0))
@@ -245,7 +436,9 @@ def reference_cascade(k, sim, s, cmd, mode, qpos, qvel, pid):
         weakest = min(1.0, eff.min())  # the weakest rotor's effectiveness; inflow never raises the limits
         t_max = p["k_t"] * weakest * speed(vb) ** 2
         t_min = p["k_t"] * weakest * speed(p["idle_duty"] * vb) ** 2
-        out["saturated"] = float(mix.py_func(wrench, sim.mixer, t_min, t_max, tcmd))
+        mixed = mix_reference(wrench, M, t_min, t_max)
+        tcmd = mixed.thrusts
+        out["saturated"] = float(mixed.saturated)
         omega_cmd = np.sqrt(np.maximum(tcmd / eff, 0) / p["k_t"])
         v_cmd = ke * omega_cmd + R * (kq * omega_cmd**2 / ke + i0)
         u = np.where(tcmd / eff > 0, (v_cmd / vb - p["idle_duty"]) / (1 - p["idle_duty"]),
@@ -255,9 +448,17 @@ def reference_cascade(k, sim, s, cmd, mode, qpos, qvel, pid):
     return out
 
 
-@pytest.mark.parametrize("mode", [Mode.THROTTLE, Mode.RATE, Mode.ATTITUDE, Mode.VELOCITY, Mode.POSITION])
-def test_compiled_cascade_tick_equals_the_plain_python_reference(sim, mode):
-    rng = np.random.default_rng(RNG_SEED + int(mode))
+def _consistent_pid_block(rng, gains):
+    return np.array([_consistent_pid_state(rng, row) for row in gains]) * np.r_[0.02, 0.02, 0.02, 1, 1, 1]
+
+
+@pytest.mark.parametrize("mode, present_heading", [
+    (Mode.THROTTLE, 0), (Mode.RATE, 0), (Mode.ATTITUDE, 0), (Mode.VELOCITY, 0), (Mode.VELOCITY, 1),
+    (Mode.POSITION, 0), (Mode.POSITION, 1), (Mode.PILOT, 0), (Mode.PILOT, 1)])
+def test_compiled_cascade_tick_equals_the_plain_python_reference(sim, mode, present_heading):
+    rng = np.random.default_rng(RNG_SEED + int(mode) + 10 * present_heading)
+    P = sim.P.copy()
+    P[0]["tilt_present_heading"] = present_heading
     for trial in range(40):
         qpos, qvel, S = _random_state(rng, sim)
         qpos[3:7] = [1, 0, 0, 0] + rng.normal(scale=0.2, size=4)
@@ -268,21 +469,26 @@ def test_compiled_cascade_tick_equals_the_plain_python_reference(sim, mode):
         s["acc_des"] = rng.normal(scale=3, size=3)
         s["att_ref"] = rng.normal(scale=0.3, size=3)
         s["rate_ref"] = rng.normal(scale=2, size=3)
+        s["vel_cmd"] = rng.normal(scale=8, size=2)
+        s["z_ref"] = rng.uniform(9.0, 11.0)
+        s["yaw_ref"] = rng.uniform(-math.pi, math.pi)
         cmd = {Mode.THROTTLE: rng.uniform(-0.2, 1.2, 4), Mode.RATE: [*rng.normal(scale=3, size=3), 8.0],
                Mode.ATTITUDE: [*rng.normal(scale=0.4, size=3), 7.0],
                Mode.VELOCITY: [*rng.normal(scale=8, size=2), 10.5, 0.3],
-               Mode.POSITION: [*rng.normal(scale=2, size=2), 10.5, -0.4]}[mode]
+               Mode.POSITION: [*rng.normal(scale=2, size=2), 10.5, -0.4],
+               Mode.PILOT: np.zeros(4)}[mode]
         cmd = np.array(cmd, dtype=float)
-        pid = rng.normal(scale=0.01, size=sim.pid.shape)
-        pid[:, 3] = 1.0  # initialised PID states (their derivative memory is used)
+        pid = _consistent_pid_block(rng, sim.gain_rows)  # small integrals and derivative terms, as in flight
         k = int(rng.choice([0, 1, 2, 5, 10, 20, 40, 100]))
         s0 = S[0].copy()
         pid_ref = pid.copy()
-        ref = reference_cascade(k, sim, s0, cmd, mode, qpos, qvel, pid_ref)
-        cascade.cascade_tick(k, sim.P[0], S[0], cmd, int(mode), qpos, qvel, sim.gain_rows, pid, sim.mixer)
+        ref = reference_cascade(k, sim, P[0], s0, cmd, mode, qpos, qvel, pid_ref)
+        cascade.cascade_tick(k, P[0], S[0], cmd, int(mode), qpos, qvel, sim.gain_rows, pid, sim.mixer)
         for key, value in ref.items():
-            np.testing.assert_allclose(S[0][key], value, rtol=1e-12, atol=1e-12, err_msg=f"{mode.name} {key} k={k}")
-        np.testing.assert_allclose(pid, pid_ref, rtol=1e-12, atol=1e-14)
+            # 1e-9 on the thrusts and what follows them: the reference's mixer finds λ, μ by Brent's method
+            tol = 1e-9 if key in ("thrust_cmd", "throttle") else 1e-12
+            np.testing.assert_allclose(S[0][key], value, rtol=tol, atol=tol, err_msg=f"{mode.name} {key} k={k}")
+        np.testing.assert_allclose(pid[:, :4], pid_ref[:, :4], rtol=1e-12, atol=1e-14)
 
 
 # ------------------------------------------------------------------ battery loop and current limit in flight

@@ -100,3 +100,83 @@ def test_optimal_pilot_flies_the_plan_within_10_percent(tiny_optimal):
     # tracking error (measured 2-core box: RMS ~0.05 m, max ~0.15 m): well inside the gate margin it was planned with
     assert r.extra["tracking_rms_m"] < 0.15 and r.extra["tracking_max_m"] < 0.3
     assert math.degrees(reference_tilt(pilot.reference)) > 45.0
+
+
+# --- the tracker's per-tick law against a plain-Python reference over random states -----------------------------
+
+def _synthetic_reference(rng, rows=60):
+    """A dense reference (REF_COLS columns) with uneven sample times, a heading wound past ±π and a sign-continuous
+    attitude: the tracker's law is interpolation and gains, so any smooth-enough numbers exercise it."""
+    from racemj.guidance.tracking import REF_COLS, REF_T, REF_YAW
+
+    ref = np.cumsum(rng.normal(scale=0.3, size=(rows, REF_COLS)), axis=0)
+    ref[:, REF_T] = np.concatenate([[0.0], np.cumsum(rng.uniform(0.003, 0.007, rows - 1))])
+    ref[:, REF_YAW] = 3.0 + np.cumsum(rng.uniform(0.0, 0.2, rows))  # from 3 rad on: past π, unwrapped
+    q = _axis_angle(rng.normal(size=3), 1.0)
+    for i in range(rows):
+        q = _qmul(q, _axis_angle(rng.normal(size=3), 0.1))
+        ref[i, REF_QW:REF_QZ + 1] = q
+    return ref
+
+
+def test_tracker_tick_equals_the_plain_python_reference():
+    """200 random states of the tracker (clock anywhere from the start to past the end, a stale row hint, errors
+    from none to beyond the clock's slow-down span, with and without the start gate passed): acceleration command,
+    heading, feed-forward rates and torques, planned attitude, collective's thrust vector, clock and metrics as the
+    reference law's (:func:`reference_laws.tracker_reference`).
+
+    Tolerance 1e-12: the reference interpolates whole rows with numpy and evaluates the same closed forms, rounding
+    apart; a wrong gain, clock power or sign moves a result by far more."""
+    from racemj.guidance.tracking import REF_FCX, REF_FX, REF_PX, REF_T, REF_TAUX, REF_VX, REF_WX, REF_YAW
+    from racemj.guidance.tracking import track_reference
+    from racemj.sim.state import METRICS, PARAMS, STATE
+    from reference_laws import tracker_reference
+
+    rng = np.random.default_rng(20261220)
+    cols = dict(t=REF_T, p=REF_PX, v=REF_VX, f=REF_FX, yaw=REF_YAW, w=REF_WX, q=REF_QW, tau=REF_TAUX, fc=REF_FCX)
+    seen = dict(past_end=0, slowed=0, slowest=0, full_rate=0, counted=0)
+    for trial in range(200):
+        if trial % 50 == 0:
+            ref = _synthetic_reference(rng)
+        P, S, M = PARAMS.zeros(), STATE.zeros(), METRICS.zeros()
+        p, s, m = P[0], S[0], M[0]
+        gains = dict(kp=rng.uniform(1, 30), kv=rng.uniform(1, 10), kp_z=rng.uniform(1, 30), kv_z=rng.uniform(1, 10),
+                     slow_err=rng.uniform(0.1, 0.5), slow_span=rng.uniform(0.3, 1.0), min_rate=rng.uniform(0.1, 0.5))
+        for key, name in (("kp", "track_kp"), ("kv", "track_kv"), ("kp_z", "track_kp_z"), ("kv_z", "track_kv_z"),
+                          ("slow_err", "ref_slow_err"), ("slow_span", "ref_slow_span"), ("min_rate", "ref_min_rate")):
+            p[name] = gains[key]
+        t_end = ref[-1, REF_T]
+        tau = float(rng.choice([rng.uniform(0, t_end), rng.uniform(t_end, t_end + 0.2), ref[rng.integers(60), REF_T]]))
+        true_row = int(np.searchsorted(ref[:, REF_T], tau, side="right")) - 1
+        s["ref_time"] = tau
+        s["ref_row"] = max(0, true_row - int(rng.integers(0, 4)))  # the hint lags: the tick searches forward
+        s["passed"] = int(rng.integers(0, 2))
+        m["ref_rate_min"], m["track_err_max"] = 1.0, rng.uniform(0, 0.5)
+        m["track_err_sq"], m["track_ticks"] = rng.uniform(0, 1), float(rng.integers(0, 100))
+        m0 = M[0].copy()
+        pos = ref[true_row, REF_PX:REF_PX + 3] + rng.normal(scale=rng.choice([0.05, 0.4, 1.5]), size=3)
+        qpos = np.concatenate([[0, 0, pos[2]], _axis_angle(rng.normal(size=3), 0.4), np.zeros(4)])
+        qvel = np.concatenate([rng.normal(scale=5, size=6), np.full(4, 2000.0)])
+        dt = 0.002
+        expected = tracker_reference(ref, cols, tau, pos, qvel[0:3], gains, dt)
+        speed = track_reference(p, s, m, qpos, qvel, ref, dt, pos[0], pos[1])
+        assert speed == pytest.approx(expected["ref_speed"], rel=1e-12, abs=1e-12)
+        for key in ("acc_des", "rate_ff", "torque_ff", "q_ref", "f_thrust"):
+            np.testing.assert_allclose(s[key], expected[key], rtol=1e-12, atol=1e-12, err_msg=f"{key} tau={tau}")
+        for key in ("ref_rate", "track_err", "ref_time"):
+            assert s[key] == pytest.approx(expected[key], rel=1e-12, abs=1e-12), key
+        assert math.remainder(s["yaw_ref"] - expected["yaw_ref"], 2 * math.pi) == pytest.approx(0.0, abs=1e-12)
+        assert -math.pi < s["yaw_ref"] <= math.pi
+        # the metrics: summed from the start gate on; the slowest clock rate always
+        err, counted = expected["track_err"], s["passed"] >= 1
+        assert m["track_err_sq"] == pytest.approx(m0["track_err_sq"] + (err * err if counted else 0.0), rel=1e-12)
+        assert m["track_ticks"] == m0["track_ticks"] + counted
+        assert m["track_err_max"] == pytest.approx(max(m0["track_err_max"], err) if counted else m0["track_err_max"])
+        assert m["ref_rate_min"] == pytest.approx(min(1.0, expected["ref_rate"]), rel=1e-12)
+        r = expected["ref_rate"]
+        seen["past_end"] += tau > t_end
+        seen["full_rate"] += r == 1.0
+        seen["slowest"] += r == gains["min_rate"]
+        seen["slowed"] += gains["min_rate"] < r < 1.0
+        seen["counted"] += counted
+    assert min(seen.values()) >= 10, seen
