@@ -85,6 +85,23 @@ def test_pid_step_equals_its_discrete_transfer_function_on_random_error():
     assert np.allclose(u, u_ref[:, 0], rtol=0, atol=1e-10)
 
 
+def test_derivative_decays_when_kd_drops_to_zero():
+    # TPA can scale Kd to 0 in flight (tpa_rate 100 at full throttle): the filter state must then
+    # follow D_k = a·D_{k−1}, a = e^{−N dt}, not freeze at its last value (a bug once: D held −0.56)
+    dt, n = 1e-3, 200.0
+    row, st = PIDGains(kp=0.12, kd=0.0025, n=n, d_on_measurement=True).as_row(), new_pid_state()
+    for y in (0.0, 0.5, 1.0, 1.5):
+        pid_step(row, st, 0.0, y, dt)
+    d0 = st[pidmod.DSTATE]
+    assert d0 < -0.1
+    row[pidmod.KD] = 0.0
+    u = [pid_step(row, st, 0.0, 1.5, dt) for _ in range(20)]
+    assert st[pidmod.DSTATE] == pytest.approx(d0 * math.exp(-n * dt * 20), rel=1e-9)
+    for _ in range(200):
+        u.append(pid_step(row, st, 0.0, 1.5, dt))
+    assert u[-1] == pytest.approx(-0.12 * 1.5, abs=1e-12)  # P alone once D has decayed (e^{−44} ≈ 0)
+
+
 def test_continuous_transfer_function_and_discrete_limit():
     g = PIDGains(kp=0.7, ki=3.0, kd=0.02, n=150.0)
     num, den = pid_transfer_function(g)

@@ -26,7 +26,7 @@ Options: derivative on measurement (differentiate ``−y`` instead of ``e``, so 
 derivative kick), output limits, an integral limit ``|I| ≤ i_limit`` (in output units), and
 anti-windup by clamping (conditional integration: the integrator holds while the output is
 saturated and the error would drive it further) or by back-calculation (the integrator is bled by
-``kb dt (u_sat − u)``). :func:`pid_reset` clears the state; the first step after a reset takes no
+``min(kb dt, 1)·(u_sat − u)``: capped so that one step never bleeds past the saturated output). :func:`pid_reset` clears the state; the first step after a reset takes no
 derivative of the jump from zero.
 
 Compiled-loop layout: a gains row (float64, length :data:`PID_GAINS_SIZE`, indices ``KP ...``) made
@@ -159,7 +159,8 @@ def _pid_core(gains, state, error, d_signal, wrap, dt):
     state[PREV] = d_signal
 
     kd = gains[KD]
-    if kd != 0.0:
+    # with Kd = 0 (e.g. TPA at full throttle) the filter state still decays, D_k = a·D_{k−1}
+    if kd != 0.0 or state[DSTATE] != 0.0:
         if state[POLE_DT] != dt:  # the filter pole e^{−N dt} depends on dt only: computed once per sample time
             state[POLE_DT] = dt
             state[POLE] = math.exp(-gains[N] * dt)
