@@ -6,6 +6,8 @@ one ~24 m triangle, paper pilot, no seed frames) in one process, so the whole fi
 
 from __future__ import annotations
 
+import functools
+import json
 import shutil
 from pathlib import Path
 
@@ -14,6 +16,8 @@ import pytest
 import yaml
 
 from racemj.errors import RacemjError
+from test_backend import ray_session  # noqa: F401 - a fixture: the test session's one Ray
+from test_backend import always_die_for_one, attempts
 
 DATA = Path(__file__).parent / "data"
 TINY = DATA / "opt_tiny_problem.yaml"
@@ -196,6 +200,52 @@ def test_same_seed_resumes_to_the_identical_front(tiny_run, tmp_path):
     assert (b / "front.csv").read_text() == (out / "front.csv").read_text()
     res_c = run_optimization(problem, b, seed=7, jobs=1, seeds=False, progress=False)
     assert res_c.computed == 0 and [r["key"] for r in res_c.front] == [r["key"] for r in res.front]
+
+
+def _numbers(res) -> list[str]:
+    """Every record of a run, in evaluation order, as JSON without its wall-clock timings (``seconds``)."""
+
+    def strip(x):
+        if isinstance(x, dict):
+            return {k: strip(v) for k, v in x.items() if k != "seconds"}
+        return [strip(v) for v in x] if isinstance(x, list) else x
+
+    return [json.dumps(strip(r), sort_keys=True) for r in res.records]  # floats written exactly (repr)
+
+
+def test_ray_and_the_local_pool_give_the_same_records(tmp_path, ray_session):
+    """A generation of 4 on the local process pool and on Ray: bit-identical records, the same front."""
+    from racemj.optimize.problem import load_problem
+    from racemj.optimize.run import run_optimization
+
+    problem = load_problem(TINY)
+    local, ray = (run_optimization(problem, tmp_path / kind, seed=7, jobs=2, backend=kind, pop=4, gen=1,
+                                   seeds=False, progress=False) for kind in ("local", "ray"))
+    assert local.computed == len(local.records) == 4 and ray.computed == len(ray.records)
+    assert sum(r["feasible"] for r in local.records) >= 2
+    assert _numbers(ray) == _numbers(local)
+    assert local.front and [r["key"] for r in ray.front] == [r["key"] for r in local.front]
+
+
+def test_candidate_whose_worker_always_dies_is_stored_failed(tmp_path, monkeypatch):
+    """Every worker given one candidate is killed: it is started exactly twice, then stored as a failed
+    (infeasible) record with the reason; the others are evaluated, and a re-run reads it back."""
+    import racemj.optimize.store as store_mod
+    from racemj.optimize.problem import load_problem
+    from racemj.optimize.run import run_optimization
+
+    monkeypatch.setattr(store_mod, "evaluate_job", functools.partial(always_die_for_one, str(tmp_path)))
+    problem = load_problem(TINY)
+    res = run_optimization(problem, tmp_path / "o", seed=7, jobs=2, pop=4, gen=1, seeds=False, progress=False)
+    victim = (tmp_path / "victim").read_text()
+    assert attempts(tmp_path, victim) == 2
+    assert res.computed == len(res.records) == 4
+    failed = [r for r in res.records if r["stage"] == "error"]
+    assert [r["key"] for r in failed] == [victim] and not failed[0]["feasible"]
+    assert failed[0]["reason"].startswith("worker died on each of its 2 attempts") and "SIGKILL" in failed[0]["reason"]
+    assert all(r["stage"] != "error" for r in res.records if r["key"] != victim)
+    again = run_optimization(problem, tmp_path / "o", seed=7, jobs=1, pop=4, gen=1, seeds=False, progress=False)
+    assert again.computed == 0 and _numbers(again) == _numbers(res)
 
 
 def test_front_yaml_reflown_gives_its_objectives(tiny_run):

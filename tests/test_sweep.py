@@ -1,7 +1,9 @@
-"""Sweeps: stable run ids, resume, interruption, corrupt results, failures, bad input, report, Ray identity."""
+"""Sweeps: stable run ids, resume, interruption (in process and in the pool), a killed worker, corrupt results,
+failures, bad input, report, Ray identity."""
 
 from __future__ import annotations
 
+import functools
 import json
 import shutil
 from pathlib import Path
@@ -13,6 +15,8 @@ import racemj.batch.sweep as sweep_mod
 from racemj.batch import build_report, expand_runs, run_sweep
 from racemj.cli import main
 from racemj.errors import RacemjError
+from test_backend import ray_session  # noqa: F401 - a fixture: the test session's one Ray
+from test_backend import attempts, die_once_then_fly, pool_workers
 
 FRAMES = ["SY250", "HS200"]
 TRACKS = ["square", "i"]
@@ -202,8 +206,49 @@ def test_cli_sweep(reference, tmp_path, capsys):
     assert _table(tmp_path) == _table(out) and (tmp_path / "report.md").is_file()
 
 
-def test_ray_backend_gives_the_same_table(runs, tmp_path):
-    pytest.importorskip("ray")
-    run_sweep(runs, tmp_path / "local", jobs=2, progress=False)
-    run_sweep(runs, tmp_path / "ray", jobs=2, backend="ray", progress=False)  # a local Ray instance, 2 CPUs
-    assert _table(tmp_path / "ray") == _table(tmp_path / "local")
+def test_ray_backend_gives_the_same_table(reference, runs, tmp_path, ray_session):
+    out, _ = reference  # flown by the local process pool
+    res = run_sweep(runs, tmp_path, jobs=2, backend="ray", progress=False)
+    assert res.computed == len(runs) == 4 and not res.failed
+    assert _table(tmp_path) == _table(out)  # bit-identical numbers (floats written with repr)
+    assert ray_session.is_initialized()  # the caller's Ray is used, not shut down
+
+
+@pytest.mark.parametrize("kind", ["local", "ray"])
+def test_worker_killed_mid_sweep_is_flown_again(kind, reference, runs, tmp_path, monkeypatch, request):
+    """The worker flying the third run is killed (SIGKILL) the first time: that run is flown again and the
+    sweep ends with every run, the same table as the uninterrupted one."""
+    if kind == "ray":
+        request.getfixturevalue("ray_session")
+    out, _ = reference
+    victim = runs[2].run_id
+    monkeypatch.setattr(sweep_mod, "compute_run", functools.partial(die_once_then_fly, str(tmp_path), victim))
+    res = run_sweep(runs, tmp_path / "sw", jobs=2, backend=kind, progress=False)
+    assert attempts(tmp_path, victim) == 2
+    assert res.computed == 4 and not res.failed
+    assert _table(tmp_path / "sw") == _table(out)
+
+
+def test_ctrl_c_stops_the_pool_and_the_sweep_resumes(reference, runs, tmp_path, monkeypatch):
+    """Ctrl-C in the driver as it is about to store the third run: no worker outlives the sweep, two runs are on
+    disk and tabled, and the next sweep flies only the other two, to the reference table."""
+    pytest.importorskip("psutil", reason="psutil is not installed (it comes with the cluster extra)")
+    out, _ = reference
+    real_store = sweep_mod.store
+    workers = set()
+
+    def interrupt_at_the_third(out_dir, spec, outcome):
+        if len(list((Path(out_dir) / "runs").glob("*/summary.json"))) == 2:
+            workers.update(pool_workers())  # the one whose run came back, and the one flying the fourth
+            raise KeyboardInterrupt
+        return real_store(out_dir, spec, outcome)
+
+    monkeypatch.setattr(sweep_mod, "store", interrupt_at_the_third)
+    with pytest.raises(KeyboardInterrupt):
+        run_sweep(runs, tmp_path, jobs=2, progress=False)
+    assert len(workers) == 2 and not pool_workers()
+    assert len(_table(tmp_path).splitlines()) == 1 + 2
+    monkeypatch.setattr(sweep_mod, "store", real_store)
+    res = run_sweep(runs, tmp_path, jobs=1, progress=False)
+    assert res.skipped == 2 and res.computed == 2
+    assert _table(tmp_path) == _table(out)

@@ -6,8 +6,11 @@ Each run is named by its configuration (:attr:`RunSpec.run_id`) and stored under
 trace). A sweep started again skips every run whose valid summary exists; a corrupt or foreign
 summary is reported and recomputed. A run that raises is recorded with status ``error`` (and
 retried on the next sweep); a run that ends otherwise than ``completed`` (crash, timeout,
-numerical failure) is a result like any other and is kept. Ctrl-C stops the sweep: finished
-runs stay on disk, the combined table is written for them, and ``KeyboardInterrupt`` goes on up.
+numerical failure) is a result like any other and is kept. Runs go through
+:class:`racemj.backends.Backend` (in this process, a local process pool, or Ray): a run whose
+worker dies is flown once more, and if that worker dies too it is recorded as ``error`` with the
+reason. Ctrl-C stops the sweep and every worker: finished runs stay on disk, the combined table is
+written for them, the runs in flight are flown by the next sweep, and ``KeyboardInterrupt`` goes on up.
 
 Workers never write: they return the episode, the driver stores it. So the local process
 pool and Ray tasks share one writer, Ray workers need no shared file system, and at most one
@@ -32,11 +35,12 @@ import sys
 import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Callable, Iterable, Sequence
+from typing import Iterable, Sequence
 
 import numpy as np
 
 from ..airframe.spec import seed_airframe_names
+from ..backends import Backend, BackendOptions, JobFailed
 from ..errors import RacemjError
 from ..sim.runner import Episode, ExitStatus, fly
 from ..tracks import load_track, track_names
@@ -298,10 +302,11 @@ def _pilot(path: str):
     return load_pilot(path) if path else None
 
 
-def error_summary(spec: RunSpec, exc: BaseException) -> dict:
-    """The summary of a run that raised: status ``error`` and the message."""
+def error_summary(spec: RunSpec, exc: BaseException | str) -> dict:
+    """The summary of a run that raised (or whose worker died twice): status ``error`` and the reason."""
+    error = exc if isinstance(exc, str) else f"{type(exc).__name__}: {exc}"
     return {"airframe": spec.airframe_label, "track": spec.track_label, "laps": spec.laps, "status": "error",
-            "error": f"{type(exc).__name__}: {exc}", "run": spec.meta()}
+            "error": error, "run": spec.meta()}
 
 
 def compute_run(spec: RunSpec) -> tuple[str, Episode | dict]:
@@ -337,13 +342,6 @@ def compute_run(spec: RunSpec) -> tuple[str, Episode | dict]:
         return "ok", replace(episode, result=result)
     except Exception as exc:  # a failed run is a result; KeyboardInterrupt goes on up
         return "error", error_summary(spec, exc)
-
-
-def _worker_init() -> None:
-    # Ctrl-C is the driver's business: workers finish their run instead of dying mid-write.
-    import signal
-
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 # ---- storing and resuming ------------------------------------------------------------------------------------------
@@ -544,20 +542,20 @@ def run_sweep(runs: Sequence[RunSpec], out_dir: str | Path, jobs: int | None = N
         out_dir: sweep folder (created); runs go to ``runs/<run_id>/``, the table to ``results.csv/.parquet``.
         jobs: parallel workers (default: the usable cores); 1 flies in this process.
         backend: ``local`` (process pool) or ``ray`` (``ray.init(address=address)``; a local Ray instance
-            with ``jobs`` CPUs when no address is given).
+            with ``jobs`` CPUs when neither an address nor ``RAY_ADDRESS`` is given; a Ray the caller
+            initialised is used). See :mod:`racemj.backends`.
         address: Ray cluster address (``ray`` backend only).
         progress: show a tqdm progress bar with ETA on stderr.
 
     Raises:
-        RacemjError: unwritable ``out_dir``, bad ``jobs`` or ``backend``, Ray not installed.
-        KeyboardInterrupt: after storing every finished run and writing their table.
+        RacemjError: unwritable ``out_dir``, bad ``jobs`` or ``backend``, Ray not installed or unreachable.
+        KeyboardInterrupt: after stopping every worker, storing every finished run and writing their table.
     """
     from tqdm import tqdm
 
     from ..results import check_output_dir
 
-    if backend not in ("local", "ray"):
-        raise RacemjError(f"--backend = {backend!r}: one of local, ray")
+    BackendOptions(backend)  # a bad --backend is reported before anything is written
     jobs = default_jobs() if jobs is None else _positive_int(jobs, "--jobs")
     out = check_output_dir(out_dir)
     from ..io import make_dirs
@@ -583,19 +581,16 @@ def run_sweep(runs: Sequence[RunSpec], out_dir: str | Path, jobs: int | None = N
         tqdm.write(f"racemj: warning: {w}", file=sys.stderr)
 
     def done(spec: RunSpec, outcome) -> None:
+        if isinstance(outcome, JobFailed):  # its worker died twice (or the job could not even start)
+            outcome = ("error", error_summary(spec, outcome.reason))
         summaries[spec.run_id] = store(out, spec, outcome)
         bar.update(1)
 
+    # a single run flies here rather than in a worker that would first spend seconds importing
+    workers = min(jobs, len(todo)) if backend == "local" else jobs
     try:
-        if not todo:
-            pass
-        elif backend == "ray":
-            _run_ray(todo, jobs, address, done)
-        elif jobs == 1 or len(todo) == 1:
-            for spec in todo:
-                done(spec, compute_run(spec))
-        else:
-            _run_local(todo, jobs, done)
+        with Backend(backend, max(1, workers), address) as pool:
+            pool.run(compute_run, todo, done)
     finally:
         bar.close()
         rows = [summary_row(summaries[s.run_id]) for s in runs if s.run_id in summaries]
@@ -604,66 +599,3 @@ def run_sweep(runs: Sequence[RunSpec], out_dir: str | Path, jobs: int | None = N
               if r["status"] != "completed"]
     return SweepResult(out_dir=out, rows=rows, computed=len(rows) - skipped, skipped=skipped, failed=failed,
                        warnings=warnings, wall_s=time.perf_counter() - t0)
-
-
-def _run_local(todo: list[RunSpec], jobs: int, done: Callable) -> None:
-    """A pool of ``spawn``-ed processes (no fork after numba/tqdm threads); each flies many runs."""
-    import multiprocessing as mp
-    from concurrent.futures import ProcessPoolExecutor, as_completed
-
-    pool = ProcessPoolExecutor(max_workers=min(jobs, len(todo)), mp_context=mp.get_context("spawn"),
-                               initializer=_worker_init)
-    futures = {pool.submit(compute_run, spec): spec for spec in todo}
-    stored = set()
-    try:
-        for fut in as_completed(futures):
-            spec = futures[fut]
-            try:
-                outcome = fut.result()
-            except Exception as exc:  # the worker process died (e.g. a segfault): record, go on
-                outcome = ("error", error_summary(spec, exc))
-            stored.add(fut)
-            done(spec, outcome)
-    except KeyboardInterrupt:
-        for fut in futures:
-            fut.cancel()
-        pool.shutdown(wait=True, cancel_futures=True)  # running runs take ~1 s: let them finish
-        for fut, spec in futures.items():
-            if fut not in stored and fut.done() and not fut.cancelled() and fut.exception() is None:
-                done(spec, fut.result())
-        raise
-    finally:
-        pool.shutdown(wait=True, cancel_futures=True)
-
-
-def _run_ray(todo: list[RunSpec], jobs: int, address: str | None, done: Callable) -> None:
-    """The same runs as Ray tasks; results come back to this driver, which stores them."""
-    try:
-        import ray
-    except ImportError:
-        raise RacemjError("--backend ray needs Ray: pip install 'racemj[cluster]'") from None
-    started = not ray.is_initialized()
-    if started:
-        kwargs = {"address": address or None, "include_dashboard": False, "log_to_driver": False}
-        if not address:
-            kwargs["num_cpus"] = jobs  # a local Ray instance; a cluster brings its own CPUs
-        ray.init(**kwargs)
-    task = ray.remote(num_cpus=1, max_retries=0)(compute_run)
-    refs = {task.remote(spec): spec for spec in todo}
-    pending = list(refs)
-    try:
-        while pending:
-            ready, pending = ray.wait(pending, num_returns=1)
-            for ref in ready:
-                try:
-                    outcome = ray.get(ref)
-                except Exception as exc:  # worker died
-                    outcome = ("error", error_summary(refs[ref], exc))
-                done(refs[ref], outcome)
-    except KeyboardInterrupt:
-        for ref in pending:
-            ray.cancel(ref, force=True)
-        raise
-    finally:
-        if started:
-            ray.shutdown()

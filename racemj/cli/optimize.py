@@ -74,7 +74,8 @@ def register(sub) -> None:
                    help="parallel evaluations (default: all cores; 1 = in this process)")
     p.add_argument("--backend", choices=("local", "ray"), default="local",
                    help="local process pool, or Ray tasks (pip install 'racemj[cluster]')")
-    p.add_argument("--address", default=None, metavar="ADDR", help="Ray cluster address (--backend ray)")
+    p.add_argument("--address", default=None, metavar="ADDR",
+                   help="Ray cluster address for --backend ray (default: $RAY_ADDRESS, else a local Ray)")
     p.add_argument("--pop", type=_pop, default=None, metavar="N", help="population size (default: the problem's)")
     p.add_argument("--gen", type=positive_int, default=None, metavar="N", help="generations (default: the problem's)")
     p.add_argument("--no-seeds", action="store_true", help="do not evaluate the 15 seed frames for the report")

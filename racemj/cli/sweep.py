@@ -59,7 +59,7 @@ def register(sub) -> None:
     p.add_argument("--backend", choices=("local", "ray"), default="local",
                    help="local process pool, or Ray tasks (pip install 'racemj[cluster]')")
     p.add_argument("--address", default=None, metavar="ADDR",
-                   help="Ray cluster address, e.g. ray://head:10001 (default: a local Ray)")
+                   help="Ray cluster address, e.g. ray://head:10001 or auto (default: $RAY_ADDRESS, else a local Ray)")
     p.add_argument("--out", default="sweep", metavar="DIR", help="output folder (default ./sweep); re-running resumes")
     p.add_argument("--no-report", action="store_true", help="skip report.md and the figures")
     add_quiet(p)

@@ -128,7 +128,8 @@ def run_optimization(problem: Problem, out: str | Path, *, seed: int = 0, jobs: 
 
     Args:
         problem: the loaded problem.  out: output folder (the result store lives in ``out/candidates``).
-        seed: the optimiser's random seed.  jobs: parallel evaluations.  backend: ``local`` or ``ray``.
+        seed: the optimiser's random seed.  jobs: parallel evaluations.
+        backend: ``local`` or ``ray`` (:mod:`racemj.backends`).  address: Ray cluster address.
         pop, gen: override the problem's population size and generations.
         seeds: evaluate the shipped seed frames with the same objectives (for the report).
         progress: a tqdm bar on stderr.
@@ -138,9 +139,11 @@ def run_optimization(problem: Problem, out: str | Path, *, seed: int = 0, jobs: 
     from pymoo.problems.static import StaticProblem
     from tqdm import tqdm
 
+    from ..backends import Backend, JobFailed
+    from ..errors import RacemjError
     from .encoding import encode
     from .evaluate import objective_values
-    from .store import Backend, Store
+    from .store import Store, evaluate_job, failed_record
 
     t0 = time.perf_counter()
     out = Path(out)
@@ -161,7 +164,11 @@ def run_optimization(problem: Problem, out: str | Path, *, seed: int = 0, jobs: 
     result = OptimizeResult(out_dir=out, problem=problem, seed=seed, pilot=config["pilot"])
     backend_ = Backend(backend, jobs, address)
 
-    def done(rec):
+    def done(job, rec):
+        if isinstance(rec, JobFailed) and not rec.worker_died:  # the job never ran (evaluate_job catches its own)
+            raise RacemjError(f"--backend {backend}: candidate {job['key']}: {rec.reason}")
+        if isinstance(rec, JobFailed):  # its worker died twice: a failed candidate, stored like one that raised
+            rec = failed_record(job, rec.reason)
         rec = {k: v for k, v in rec.items()}
         store.put(rec)
         records[rec["key"]] = rec
@@ -179,7 +186,7 @@ def run_optimization(problem: Problem, out: str | Path, *, seed: int = 0, jobs: 
             X = pop_.get("X")
             items = [encode(dict(x), problem) for x in X]
             keys, todo = _jobs_for(items, settings, config, store, bar, records, "candidate")
-            backend_.run(todo, done)
+            backend_.run(evaluate_job, todo, done)
             F = np.full((len(keys), n_obj), INFEASIBLE_F)
             G = np.zeros((len(keys), 1))
             for i, key in enumerate(keys):
@@ -196,7 +203,7 @@ def run_optimization(problem: Problem, out: str | Path, *, seed: int = 0, jobs: 
         if seed_names:
             items = [(None, v) for v in _seed_vehicles(seed_names)]
             keys, todo = _jobs_for(items, settings, config, store, bar, records, "seed")
-            backend_.run(todo, done)
+            backend_.run(evaluate_job, todo, done)
             result.seeds = [records[k] for k in keys]
     finally:
         backend_.close()
