@@ -1,10 +1,12 @@
 """Learn to fly `square` through its gates in body-rate mode: cross-entropy method on a linear policy.
 
-    PYTHONPATH=$PWD python scripts/learn_square.py [--iterations 60] [--population 16] [--seed 0]
+    PYTHONPATH=$PWD python scripts/learn_square.py [--iterations 60] [--population 16] [--seed 0] [--out DIR]
 
-Dependency-free (numpy + the vector env, racemj.envs.learn). Writes docs/learning_curve.png and
-docs/learning_curve.csv (per iteration: env steps, wall time, population mean, best and elite-mean return)
-and prints the wall time, the random-action baseline and the learned policy's gates and return.
+Dependency-free (numpy + the vector env, racemj.envs.learn). Writes OUT/learning_curve.png and
+OUT/learning_curve.csv (per iteration: env steps, wall time, population mean, best and elite-mean return)
+and prints the wall time, the random-action baseline and the learned policy's gates and return. OUT is
+``runs/learn_square`` of the working directory (ignored by git); ``--out docs`` regenerates the README's
+tracked figure on purpose.
 `--sb3` instead trains stable-baselines3 PPO (the optional extra `rl`; skipped when it is not installed).
 """
 
@@ -21,7 +23,8 @@ import racemj.envs  # noqa: F401 - registers racemj/Race-v0
 from racemj.envs.learn import cem, evaluate, random_policy_return
 from racemj.io import save_figure, write_text
 
-DOCS = Path(__file__).resolve().parents[1] / "docs"
+DEFAULT_OUT = Path("runs") / "learn_square"
+"""Where the curve goes without ``--out``: outside the tracked files (``docs/`` holds the README's copy)."""
 
 
 def main() -> None:
@@ -31,7 +34,9 @@ def main() -> None:
     ap.add_argument("--elite", type=int, default=4)
     ap.add_argument("--episode-s", type=float, default=8.0)
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--out", type=Path, default=DOCS)
+    ap.add_argument("--out", type=Path, default=DEFAULT_OUT,
+                    help=f"folder for learning_curve.csv/.png (default ./{DEFAULT_OUT}; `--out docs` rewrites the "
+                         "README's tracked figure)")
     ap.add_argument("--sb3", action="store_true", help="train SB3 PPO instead (needs the `rl` extra)")
     args = ap.parse_args()
     if args.sb3:

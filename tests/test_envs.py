@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import warnings
 from pathlib import Path
 
@@ -133,27 +134,49 @@ def test_batch_equals_sequential_bit_for_bit():
         assert x.S.tobytes() == y.S.tobytes() and x.M.tobytes() == y.M.tobytes()
 
 
-def test_acro_replay_of_recorded_square_sticks():
-    """Open-loop replay of the pilot's lap as sticks (tests/data: 1 kHz, the rate loop's rate, sample-and-hold).
+README = Path(__file__).resolve().parents[1] / "README.md"
 
-    Measured on the 2-core dev box: all 5 passes of the lap (the start gate twice), lap 9.715 s against the
-    pilot's 9.52 s, no gate missed. At 500 Hz the same lap passes 4, at 250 Hz 2: open-loop sticks drift
-    (attitude errors integrate into position), and only sticks at the rate loop's own rate keep it on line.
+
+def _readme_number(pattern: str) -> tuple[str, ...]:
+    """The groups of ``pattern`` in the README's text (line breaks and runs of spaces read as one space)."""
+    m = re.search(pattern, " ".join(README.read_text(encoding="utf-8").split()))
+    assert m, f"README: no match for {pattern!r}"
+    return m.groups()
+
+
+def _printed_tolerance(text: str) -> float:
+    """Half a unit of the last printed digit (``"9.71"`` → 0.005)."""
+    return 0.5 * 10.0 ** -(len(text.split(".")[1]) if "." in text else 0) * (1 + 1e-9)
+
+
+def test_acro_replay_of_recorded_square_sticks():
+    """Open-loop replay of the pilot's lap as sticks (tests/data: 1 kHz, the rate loop's rate, sample-and-hold):
+    all 5 passes of the lap (the start gate twice), no gate missed, in the lap time the README quotes, beside the
+    pilot's own lap, which the README quotes too. At 500 Hz the same lap passes 4, at 250 Hz 2: open-loop sticks
+    drift (attitude errors integrate into position), and only sticks at the rate loop's own rate keep it on line.
     """
     from racemj.control.rates import load_rates
     from racemj.envs.sticks import fly_sticks
     from racemj.guidance.sticks import load_sticks
+    from racemj.sim.runner import fly
     from racemj.tracks import load_track
     from racemj.vehicle import load_vehicle
 
-    sticks = load_sticks(DATA / "square_lap_sticks.csv", 1000.0, hold=True)
-    run = fly_sticks(load_vehicle("SY250"), load_track("square"), sticks, 1000.0,
-                     profile=load_rates(DATA / "square_lap_rates.yaml"))
+    rate, lap_text, pilot_text = _readme_number(
+        r"--stick-rate (\d+) --hold`\) it flies the whole lap through all gates in (\d+\.\d+) s "
+        r"\(the pilot: (\d+\.\d+) s\)")
+    vehicle, track = load_vehicle("SY250"), load_track("square")
+    sticks = load_sticks(DATA / "square_lap_sticks.csv", float(rate), hold=True)
+    run = fly_sticks(vehicle, track, sticks, float(rate), profile=load_rates(DATA / "square_lap_rates.yaml"))
     assert run.passes == 5 and run.misses == 0  # the whole lap, start gate to start gate
     r = run.episode.result
-    assert len(r.lap_times_s) == 1 and r.lap_times_s[0] == pytest.approx(9.52, rel=0.05)  # the pilot's lap ± 5 %
-    t = r.pass_times_s
-    assert t[0] == pytest.approx(0.94, abs=0.1) and t[1] == pytest.approx(1.78, abs=0.1)
+    assert len(r.lap_times_s) == 1
+    assert r.lap_times_s[0] == pytest.approx(float(lap_text), abs=_printed_tolerance(lap_text))
+    pilot = fly(vehicle, track).result  # the lap the sticks were recorded from
+    assert pilot.lap_time_s == pytest.approx(float(pilot_text), abs=_printed_tolerance(pilot_text))
+    # open loop, the sticks' lap stays within 5 % of the closed-loop lap they were recorded from, gate by gate
+    assert r.lap_times_s[0] == pytest.approx(pilot.lap_time_s, rel=0.05)
+    np.testing.assert_allclose(r.pass_times_s, pilot.pass_times_s, atol=0.05 * pilot.lap_time_s)
 
 
 @pytest.mark.parametrize("content, expect", [
@@ -214,6 +237,50 @@ def test_learning_smoke():
     ret, _ = evaluate(venv, res.mean, 0, 1.5)
     assert ret > baseline + 1.0  # random actions tumble and crash (−10); the learned mean policy does not
     venv.close()
+
+
+def _learn_square_script():
+    import importlib.util
+
+    path = Path(__file__).resolve().parents[1] / "scripts" / "learn_square.py"
+    spec = importlib.util.spec_from_file_location("learn_square", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_learn_square_writes_its_curve_outside_the_tracked_docs(tmp_path, monkeypatch, capsys):
+    """By default the script writes ./runs/learn_square/ (git ignores runs/); docs/ changes only with --out docs."""
+    root = Path(__file__).resolve().parents[1]
+    docs = {p: p.stat().st_mtime_ns for p in (root / "docs").glob("learning_curve.*")}
+    script = _learn_square_script()
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr("sys.argv", ["learn_square.py", "--iterations", "1", "--population", "2", "--elite", "1",
+                                     "--episode-s", "0.2"])
+    script.main()
+    out = tmp_path / script.DEFAULT_OUT
+    assert sorted(p.name for p in out.iterdir()) == ["learning_curve.csv", "learning_curve.png"]
+    assert (out / "learning_curve.csv").read_text().splitlines()[0].startswith("iteration,env_steps")
+    assert f"wrote {script.DEFAULT_OUT / 'learning_curve.png'}" in capsys.readouterr().out
+    assert {p: p.stat().st_mtime_ns for p in (root / "docs").glob("learning_curve.*")} == docs
+    assert script.DEFAULT_OUT.parts[0] == "runs" and "/runs/" in (root / ".gitignore").read_text().split()
+
+
+@pytest.mark.slow
+def test_learn_square_reproduces_the_readme_curve(tmp_path, monkeypatch, capsys):
+    """`python scripts/learn_square.py` (seed 0) as the README quotes it: random policy, first and last mean return."""
+    first_text, last_text, random_text = _readme_number(
+        r"mean return rises from −(\d+) to \+(\d+\.\d+) \(a random policy scores −(\d+)\)")
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr("sys.argv", ["learn_square.py"])
+    _learn_square_script().main()
+    lines = capsys.readouterr().out.splitlines()
+    random_mean = float(re.search(r"random actions: mean return (-?\d+\.\d+)", lines[0]).group(1))
+    means = [float(m.group(1)) for m in (re.search(r"\bmean\s+(-?\d+\.\d+)\s+elite", ln) for ln in lines) if m]
+    assert len(means) == 60
+    assert random_mean == pytest.approx(-float(random_text), abs=_printed_tolerance(random_text))
+    assert means[0] == pytest.approx(-float(first_text), abs=_printed_tolerance(first_text))
+    assert means[-1] == pytest.approx(float(last_text), abs=_printed_tolerance(last_text))
 
 
 def test_tpa_attenuates_the_rate_loops_d_term_with_throttle():

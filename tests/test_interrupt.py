@@ -13,6 +13,7 @@ import random
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -37,17 +38,83 @@ def _no_tmp(root: Path) -> None:
     assert not left, left
 
 
+EGL_PROBE = """
+import os
+os.environ["MUJOCO_GL"] = os.environ["PYOPENGL_PLATFORM"] = "egl"
+import mujoco
+m = mujoco.MjModel.from_xml_string('<mujoco><worldbody><light pos="0 0 3"/><geom type="box" size=".3 .3 .3"/>'
+                                   '</worldbody></mujoco>')
+d = mujoco.MjData(m)
+mujoco.mj_forward(m, d)
+r = mujoco.Renderer(m, 24, 32)
+r.update_scene(d)
+assert r.render().std() > 0, "EGL initialised, but the probe's frame is blank"
+"""
+
+
+def egl_problem() -> str | None:
+    """Why MuJoCo cannot render with EGL here, or None: probed once per session in a fresh interpreter and kept
+    in the environment (test_viz.py probes the same way and shares the answer)."""
+    key = "RACEMJ_TESTS_EGL_PROBLEM"
+    if key not in os.environ:
+        try:
+            res = subprocess.run([sys.executable, "-c", EGL_PROBE], capture_output=True, text=True, timeout=120)
+            problem = "" if res.returncode == 0 else (res.stderr.strip().splitlines() or [f"exit {res.returncode}"])[-1]
+        except subprocess.TimeoutExpired:
+            problem = "the EGL probe did not finish in 120 s"
+        os.environ[key] = problem
+    return os.environ[key] or None
+
+
+RENDER = ["render", "SY250", "square", "-o", "lap.mp4", "--size", "96x64", "--fps", "30", "--duration", "3"]
+
+
+def _check_whole_video(video: Path) -> None:
+    import imageio.v3 as iio
+
+    assert video.read_bytes()[4:8] == b"ftyp"
+    frames = iio.imread(video, index=None)
+    assert frames.shape == (90, 64, 96, 3)  # --duration 3 at --fps 30, --size 96x64
+    assert all(f.std() > 10 for f in frames)  # sky, floor and gates: real frames, not a blank image
+
+
 def _check_render(tmp: Path, seed: int) -> None:
+    """Ctrl-C after the first frames were rendered and handed to the encoder (the progress bar reports simulated
+    time after each rendered chunk): the previous video stays as it was and the temporary one is gone; a render
+    that ends first leaves a whole video."""
+    problem = egl_problem()
+    if problem:
+        pytest.skip(f"EGL cannot initialise on this machine (MUJOCO_GL=egl): {problem}")
     video = tmp / "lap.mp4"
     video.write_bytes(b"previous")
-    _interrupt(["render", "SY250", "square", "-o", "lap.mp4", "--size", "96x64", "--duration", "3"], tmp,
-               random.Random(seed).uniform(0.5, 4.0))
-    data = video.read_bytes()
-    if data != b"previous":
-        import imageio.v3 as iio
+    p = subprocess.Popen([sys.executable, "-m", "racemj", *RENDER], cwd=tmp, env=dict(ENV, MUJOCO_GL="egl"),
+                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    err = bytearray()
 
-        assert data[4:8] == b"ftyp"
-        assert len(iio.imread(video, index=None)) > 0  # decodes: a whole video
+    def read_stderr() -> None:
+        for chunk in iter(lambda: p.stderr.read1(65536), b""):
+            err.extend(chunk)
+
+    reader = threading.Thread(target=read_stderr, daemon=True)
+    reader.start()
+    deadline = time.monotonic() + 300
+    while p.poll() is None and b"s simulated" not in err and time.monotonic() < deadline:
+        time.sleep(0.02)
+    if p.poll() is None and b"s simulated" not in err:
+        p.kill()
+        pytest.fail(f"render showed no rendered chunk within 300 s: {err.decode(errors='replace')}")
+    time.sleep(random.Random(seed).uniform(0.0, 1.0))
+    if p.poll() is None:
+        p.send_signal(signal.SIGINT)
+    p.wait(timeout=120)
+    reader.join(timeout=30)
+    text = err.decode(errors="replace")
+    assert "Traceback" not in text and "racemj: error" not in text, text
+    assert p.returncode in (0, 130), (p.returncode, text)  # finished, or "racemj: interrupted"
+    if p.returncode == 0 or video.read_bytes() != b"previous":  # (it may have ended just as the signal came)
+        _check_whole_video(video)
+    else:
+        assert "racemj: interrupted" in text, text
     _no_tmp(tmp)
 
 

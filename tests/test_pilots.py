@@ -42,10 +42,42 @@ def test_pilot_names_and_files():
         check_pilot("fast")
 
 
-def test_paper_pilot_square_unchanged():
-    # measured before issue 13's changes (commit 17a4cca): racemj fly SY250 square --json -> lap_time_s 9.52
-    r = fly(load_vehicle("SY250"), load_track("square")).result
-    assert r.status == ExitStatus.COMPLETED and r.lap_time_s == pytest.approx(9.52, abs=1e-9)
+def fly_reference_pilot(vehicle, track, *, t_max: float = 60.0) -> tuple[float, ...]:
+    """Gate-pass times (s) of the plain-Python paper pilot (:class:`~racemj.guidance.pilot.PilotReference`) flying
+    ``vehicle`` on ``track`` (one lap): at every pilot tick it reads the position and hands the simulator a
+    velocity-mode command (v_x, v_y, z_ref, ψ_ref), as the compiled pilot does inside the kernel in pilot mode."""
+    from racemj.guidance.params import default_pilot
+    from racemj.guidance.pilot import EVENT_GATE, EVENT_REACHED, PilotReference
+
+    sim = Simulator(vehicle, track=track)
+    start = np.array(track.start_position_W, dtype=float)
+    start[2] = max(start[2], 0.5)  # as the runner starts a run: hovering, at least 0.5 m up
+    sim.reset(start, track.start_yaw)
+    n_pos = int(sim.P[0]["n_pos"])
+    pilot = PilotReference(track, default_pilot())
+    passes, prev = [], sim.position_W
+    while len(passes) <= track.n_waypoints and sim.time < t_max:
+        p = sim.position_W
+        cmd = pilot.update(p, prev, n_pos * sim.dt)
+        if cmd.event in (EVENT_REACHED, EVENT_GATE):
+            passes.append(sim.time)
+        prev = p
+        sim.set_command(Mode.VELOCITY, (*cmd.v_cmd_W, cmd.z_ref, cmd.psi_ref))
+        status = ExitStatus(sim.step(n_pos))
+        assert status == ExitStatus.RUNNING, status
+    return tuple(passes)
+
+
+def test_paper_pilot_square_lap_is_the_python_reference_pilots():
+    # the compiled pilot inside the kernel against the plain-Python pilot commanding the same simulator from
+    # outside: the same gate passes, tick for tick (the pilot runs at 100 Hz), so the same lap and splits
+    v, track = load_vehicle("SY250"), load_track("square")
+    r = fly(v, track).result
+    passes = fly_reference_pilot(v, track)
+    assert r.status == ExitStatus.COMPLETED and r.gate_misses == 0
+    assert len(passes) == track.n_waypoints + 1 and r.pass_times_s == pytest.approx(passes, abs=1e-9)
+    assert r.lap_time_s == pytest.approx(passes[-1] - passes[0], abs=1e-9)
+    assert sum(r.splits_s) == pytest.approx(r.lap_time_s, abs=1e-9)
 
 
 def test_limit_pilot_square_current():
@@ -55,7 +87,8 @@ def test_limit_pilot_square_current():
     assert r.status == ExitStatus.COMPLETED and r.gate_misses == 0
     assert r.mean_current_a >= 25.0  # issue 13: real racing draws 30-50 A
     assert r.peak_current_a <= 1.05 * v.propulsion.esc.current_limit
-    assert r.lap_time_s < 9.52  # faster than the paper pilot
+    paper = fly(v, load_track("square")).result
+    assert r.lap_time_s < paper.lap_time_s and r.mean_current_a > paper.mean_current_a  # faster, at more current
 
 
 def test_gate_bars_crash():
@@ -127,4 +160,5 @@ def test_limit_pilot_split_s(name):
     r = fly(v, load_track("split_s"), gains=limit_gains(v, g), pilot=limit_pilot(v, g)).result
     assert r.status == ExitStatus.COMPLETED and r.gate_misses == 0
     assert r.peak_current_a <= 1.05 * v.propulsion.esc.current_limit
-    assert r.lap_time_s < 13.08 + 0.5  # the paper pilot's SY250 lap, 13.08 s; measured 12.6 s (SY250), 13.3 s (NSY250)
+    paper = fly(v, load_track("split_s")).result  # the same frame under the paper pilot, flown here
+    assert paper.status == ExitStatus.COMPLETED and r.lap_time_s < paper.lap_time_s

@@ -5,6 +5,8 @@ import os
 os.environ.setdefault("MUJOCO_GL", "egl")  # headless rendering; before mujoco is first imported
 
 import math
+import subprocess
+import sys
 from collections import Counter
 
 import numpy as np
@@ -24,6 +26,60 @@ from racemj.viz.rerun_log import blueprint, overview_eye
 @pytest.fixture(scope="module")
 def lap():
     return load_vehicle("SY250"), load_track("square")
+
+
+EGL_PROBE = """
+import os
+os.environ["MUJOCO_GL"] = os.environ["PYOPENGL_PLATFORM"] = "egl"
+import mujoco
+m = mujoco.MjModel.from_xml_string('<mujoco><worldbody><light pos="0 0 3"/><geom type="box" size=".3 .3 .3"/>'
+                                   '</worldbody></mujoco>')
+d = mujoco.MjData(m)
+mujoco.mj_forward(m, d)
+r = mujoco.Renderer(m, 24, 32)
+r.update_scene(d)
+assert r.render().std() > 0, "EGL initialised, but the probe's frame is blank"
+"""
+
+
+def egl_problem() -> str | None:
+    """Why MuJoCo cannot render with EGL on this machine, or None: probed once per test session, in a fresh
+    interpreter (the probe must not fix this process's OpenGL platform); the answer is kept in the environment,
+    which test_interrupt.py reads too."""
+    key = "RACEMJ_TESTS_EGL_PROBLEM"
+    if key not in os.environ:
+        try:
+            res = subprocess.run([sys.executable, "-c", EGL_PROBE], capture_output=True, text=True, timeout=120)
+            problem = "" if res.returncode == 0 else (res.stderr.strip().splitlines() or [f"exit {res.returncode}"])[-1]
+        except subprocess.TimeoutExpired:
+            problem = "the EGL probe did not finish in 120 s"
+        os.environ[key] = problem
+    return os.environ[key] or None
+
+
+@pytest.fixture
+def egl(monkeypatch):
+    """Render with EGL, set here (not left to the caller's MUJOCO_GL); skip only where EGL cannot initialise.
+    Yields the GL context classes of the renderers made (``_make_renderer`` falls back to OSMesa on its own: the
+    tests check that it did not)."""
+    import mujoco.egl
+
+    from racemj.render import video
+
+    problem = egl_problem()
+    if problem:
+        pytest.skip(f"EGL cannot initialise on this machine (MUJOCO_GL=egl): {problem}")
+    monkeypatch.setenv("MUJOCO_GL", "egl")
+    made = []
+
+    def spy(*args, **kwargs):
+        renderer = _make_renderer(*args, **kwargs)
+        made.append(type(renderer._gl_context))
+        return renderer
+
+    monkeypatch.setattr(video, "_make_renderer", spy)
+    yield made
+    assert made and all(issubclass(c, mujoco.egl.GLContext) for c in made), made  # EGL, not the OSMesa fallback
 
 
 def _rrd_rows(path):
@@ -128,7 +184,7 @@ def test_bench_observers_reports_all_variants():
     assert res["rrd_bytes"] > 100_000  # a real recording was written (a square lap is ~1.9 MB)
 
 
-def test_mp4_frame_count_and_not_blank(lap, tmp_path):
+def test_mp4_frame_count_and_not_blank(lap, tmp_path, egl):
     import imageio.v3 as iio
 
     vehicle, track = lap
@@ -139,10 +195,12 @@ def test_mp4_frame_count_and_not_blank(lap, tmp_path):
     assert res.frames == 10 and frames.shape == (10, 64, 96, 3)  # duration × fps, exact frame times k/fps
     assert res.still_time_s == pytest.approx(0.6)  # the first frame at or after the asked time
     assert all(f.std() > 10 for f in frames)  # sky, floor and gates: far from a uniform (blank) image
-    assert iio.imread(tmp_path / "s.png").shape == (64, 96, 3)
+    assert np.abs(np.diff(frames.astype(int), axis=0)).mean() > 0.5  # it flies: the view changes frame to frame
+    still = iio.imread(tmp_path / "s.png")
+    assert still.shape == (64, 96, 3) and still.std() > 10
 
 
-def test_fpv_sees_the_next_gates_poles(lap):
+def test_fpv_sees_the_next_gates_poles(lap, egl):
     vehicle, track = lap
     model = world_model(vehicle, track)
     sim = Simulator(vehicle, track=track, model=model)
@@ -152,10 +210,13 @@ def test_fpv_sees_the_next_gates_poles(lap):
     ends = [b + [0, 0, gate.center_W[2]] for b in gate.poles_W()]
     uv, depth = project_points(model, sim.data, "fpv", ends, W, H)
     assert np.all(depth > 0) and np.all((uv[:, 0] > 0) & (uv[:, 0] < W) & (uv[:, 1] > 0) & (uv[:, 1] < H))
-    r = _make_renderer(model, W, H)
+    from racemj.render import video
+
+    r = video._make_renderer(model, W, H)
     r.update_scene(sim.data, camera="fpv")
     img = r.render().astype(int)
     r.close()
+    assert img.shape == (H, W, 3) and img.std() > 10  # a real frame: sky, floor, gates
     for u, v in uv:  # the pole colour (orange: red high, blue low) where the projection puts the poles
         patch = img[int(v) - 2:int(v) + 3, int(u) - 2:int(u) + 3]
         assert np.any((patch[..., 0] > 150) & (patch[..., 2] < 90)), (u, v)
