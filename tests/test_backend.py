@@ -2,10 +2,8 @@
 and then failed with its reason, a job that raises is failed at once, Ctrl-C stops every worker and the
 caller resumes; the same on the local process pool and on Ray.
 
-Jobs here are tiny functions of this module that count their attempts with marker files in ``tmp_path``
-(so a Ray cluster at ``RAY_ADDRESS`` must share this machine's file system, as ``ray start --head`` on
-the CI machine does). The :func:`ray_session` fixture is the one Ray of the whole test session; the sweep
-and optimiser tests import it from here.
+The jobs are tiny functions of ``backend_jobs`` that count their attempts with marker files in ``tmp_path``;
+``ray_session`` (conftest.py) is the one Ray of the whole test session.
 """
 
 from __future__ import annotations
@@ -13,87 +11,15 @@ from __future__ import annotations
 import json
 import os
 import signal
-import sys
 import threading
 import time
-from pathlib import Path
 
 import pytest
 
+from backend_jobs import attempts, pool_workers, slow_square, square_or_die
 from racemj.backends import Backend, JobFailed
 from racemj.errors import RacemjError
 
-RAY_MISSING = "Ray is not installed (pip install -c constraints.txt -e '.[cluster]')"
-
-
-@pytest.fixture(scope="session")
-def ray_session():
-    """One Ray for the whole session: the cluster at ``RAY_ADDRESS`` if set, else a local instance of 2 CPUs."""
-    ray = pytest.importorskip("ray", reason=RAY_MISSING)
-    from ray import cloudpickle
-
-    # Ray workers cannot import this test module: its job functions travel by value
-    cloudpickle.register_pickle_by_value(sys.modules[__name__])
-    started = not ray.is_initialized()
-    if started:
-        address = os.environ.get("RAY_ADDRESS")
-        os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
-        ray.init(address=address, include_dashboard=False, log_to_driver=False,
-                 **({} if address else {"num_cpus": 2, "_node_ip_address": "127.0.0.1"}))
-    yield ray
-    if started:
-        ray.shutdown()
-
-
-# ---- job functions (module level: a spawned worker imports them by name) --------------------------------------------
-
-def attempt_number(folder: str, name: str) -> int:
-    """Count this attempt of job ``name``: 1 on its first start, 2 on its second, …"""
-    n = 1
-    while True:
-        try:
-            with open(os.path.join(folder, f"{name}.attempt{n}"), "x"):
-                return n
-        except FileExistsError:
-            n += 1
-
-
-def attempts(folder: Path, name: str) -> int:
-    return len(list(Path(folder).glob(f"{name}.attempt*")))
-
-
-def square_or_die(item: tuple[int, str, int]) -> int:
-    """``(x, folder, deaths)``: kill this worker on the first ``deaths`` attempts; raise if ``deaths < 0``; else x²."""
-    x, folder, deaths = item
-    n = attempt_number(folder, str(x))
-    if n <= deaths:
-        os.kill(os.getpid(), signal.SIGKILL)
-    if deaths < 0:
-        raise ValueError(f"no square for {x}")
-    return x * x
-
-
-def slow_square(item: tuple[int, str, float]) -> tuple[int, int]:
-    """``(x, folder, seconds)``: x² after ``seconds``, with this worker's pid."""
-    x, folder, seconds = item
-    attempt_number(folder, str(x))
-    time.sleep(seconds)
-    return x * x, os.getpid()
-
-
-def pool_workers() -> set[int]:
-    """Pids of this process's spawned pool workers (not multiprocessing's resource tracker, which lives as long
-    as this process does, nor a session Ray's processes)."""
-    import psutil
-
-    pids = set()
-    for child in psutil.Process().children():
-        try:
-            if "spawn_main" in " ".join(child.cmdline()) and child.status() != psutil.STATUS_ZOMBIE:
-                pids.add(child.pid)
-        except psutil.NoSuchProcess:
-            pass
-    return pids
 
 
 # ---- retries and failures ------------------------------------------------------------------------------------------
@@ -189,31 +115,3 @@ def test_ctrl_c_stops_every_worker_and_the_rerun_does_only_the_rest(tmp_path):
     assert {x: v for x, (v, _) in out.items()} == {x: x * x for x in range(4, 8)}
     assert {x: attempts(tmp_path, str(x)) - started[x] for x in range(8)} == {x: int(x >= 4) for x in range(8)}
     assert not pool_workers()  # close() let the workers go
-
-
-# ---- job functions that wrap the real ones (for the sweep and optimiser tests) -------------------------------------
-# The tests patch these over the real entries in the driver only: a worker imports the real modules afresh.
-
-def die_once_then_fly(folder: str, victim: str, spec):
-    """A sweep's ``compute_run`` whose worker is killed the first time it gets run ``victim``."""
-    from racemj.batch import sweep
-
-    if spec.run_id == victim and attempt_number(folder, victim) == 1:
-        os.kill(os.getpid(), signal.SIGKILL)
-    return sweep.compute_run(spec)
-
-
-def always_die_for_one(folder: str, job: dict) -> dict:
-    """The optimiser's ``evaluate_job``, except that every worker given the first job to arrive is killed."""
-    from racemj.optimize import store
-
-    victim = Path(folder) / "victim"
-    try:
-        with open(victim, "x") as f:
-            f.write(job["key"])
-    except FileExistsError:
-        pass
-    if victim.read_text() == job["key"]:
-        attempt_number(folder, job["key"])
-        os.kill(os.getpid(), signal.SIGKILL)
-    return store.evaluate_job(job)

@@ -18,6 +18,7 @@ import time
 from pathlib import Path
 
 import pytest
+from egl_probe import egl_problem
 
 ROOT = Path(__file__).resolve().parents[1]
 ENV = dict(os.environ, PYTHONPATH=str(ROOT), MUJOCO_GL=os.environ.get("MUJOCO_GL", "egl"))
@@ -36,34 +37,6 @@ def _interrupt(argv: list[str], cwd: Path, delay: float) -> int:
 def _no_tmp(root: Path) -> None:
     left = [str(p) for p in root.rglob("*") if ".tmp" in p.name]
     assert not left, left
-
-
-EGL_PROBE = """
-import os
-os.environ["MUJOCO_GL"] = os.environ["PYOPENGL_PLATFORM"] = "egl"
-import mujoco
-m = mujoco.MjModel.from_xml_string('<mujoco><worldbody><light pos="0 0 3"/><geom type="box" size=".3 .3 .3"/>'
-                                   '</worldbody></mujoco>')
-d = mujoco.MjData(m)
-mujoco.mj_forward(m, d)
-r = mujoco.Renderer(m, 24, 32)
-r.update_scene(d)
-assert r.render().std() > 0, "EGL initialised, but the probe's frame is blank"
-"""
-
-
-def egl_problem() -> str | None:
-    """Why MuJoCo cannot render with EGL here, or None: probed once per session in a fresh interpreter and kept
-    in the environment (test_viz.py probes the same way and shares the answer)."""
-    key = "RACEMJ_TESTS_EGL_PROBLEM"
-    if key not in os.environ:
-        try:
-            res = subprocess.run([sys.executable, "-c", EGL_PROBE], capture_output=True, text=True, timeout=120)
-            problem = "" if res.returncode == 0 else (res.stderr.strip().splitlines() or [f"exit {res.returncode}"])[-1]
-        except subprocess.TimeoutExpired:
-            problem = "the EGL probe did not finish in 120 s"
-        os.environ[key] = problem
-    return os.environ[key] or None
 
 
 RENDER = ["render", "SY250", "square", "-o", "lap.mp4", "--size", "96x64", "--fps", "30", "--duration", "3"]

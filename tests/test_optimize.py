@@ -16,8 +16,7 @@ import pytest
 import yaml
 
 from racemj.errors import RacemjError
-from test_backend import ray_session  # noqa: F401 - a fixture: the test session's one Ray
-from test_backend import always_die_for_one, attempts
+from backend_jobs import always_die_for_one, attempts
 
 DATA = Path(__file__).parent / "data"
 TINY = DATA / "opt_tiny_problem.yaml"

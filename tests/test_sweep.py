@@ -15,8 +15,7 @@ import racemj.batch.sweep as sweep_mod
 from racemj.batch import build_report, expand_runs, run_sweep
 from racemj.cli import main
 from racemj.errors import RacemjError
-from test_backend import ray_session  # noqa: F401 - a fixture: the test session's one Ray
-from test_backend import attempts, die_once_then_fly, pool_workers
+from backend_jobs import attempts, die_once_then_fly, pool_workers
 
 FRAMES = ["SY250", "HS200"]
 TRACKS = ["square", "i"]

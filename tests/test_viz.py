@@ -5,13 +5,12 @@ import os
 os.environ.setdefault("MUJOCO_GL", "egl")  # headless rendering; before mujoco is first imported
 
 import math
-import subprocess
-import sys
 from collections import Counter
 
 import numpy as np
 import pytest
 
+from egl_probe import egl_problem
 from racemj.errors import RacemjError
 from racemj.render import project_points, render_lap, world_model
 from racemj.render.video import _make_renderer
@@ -26,35 +25,6 @@ from racemj.viz.rerun_log import blueprint, overview_eye
 @pytest.fixture(scope="module")
 def lap():
     return load_vehicle("SY250"), load_track("square")
-
-
-EGL_PROBE = """
-import os
-os.environ["MUJOCO_GL"] = os.environ["PYOPENGL_PLATFORM"] = "egl"
-import mujoco
-m = mujoco.MjModel.from_xml_string('<mujoco><worldbody><light pos="0 0 3"/><geom type="box" size=".3 .3 .3"/>'
-                                   '</worldbody></mujoco>')
-d = mujoco.MjData(m)
-mujoco.mj_forward(m, d)
-r = mujoco.Renderer(m, 24, 32)
-r.update_scene(d)
-assert r.render().std() > 0, "EGL initialised, but the probe's frame is blank"
-"""
-
-
-def egl_problem() -> str | None:
-    """Why MuJoCo cannot render with EGL on this machine, or None: probed once per test session, in a fresh
-    interpreter (the probe must not fix this process's OpenGL platform); the answer is kept in the environment,
-    which test_interrupt.py reads too."""
-    key = "RACEMJ_TESTS_EGL_PROBLEM"
-    if key not in os.environ:
-        try:
-            res = subprocess.run([sys.executable, "-c", EGL_PROBE], capture_output=True, text=True, timeout=120)
-            problem = "" if res.returncode == 0 else (res.stderr.strip().splitlines() or [f"exit {res.returncode}"])[-1]
-        except subprocess.TimeoutExpired:
-            problem = "the EGL probe did not finish in 120 s"
-        os.environ[key] = problem
-    return os.environ[key] or None
 
 
 @pytest.fixture
