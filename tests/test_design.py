@@ -135,8 +135,8 @@ def test_position_step_nonlinear_matches_linear(sy250):
     nl = _step_info(t, _com_x(sim), step)
     resp = control.step_response(result.loops["pos_x"].closed_loop, t)
     lin = _step_info(resp.time, np.squeeze(resp.outputs), 1.0)
-    # measured on SY250: rise 0.574 s vs 0.553 s, overshoot 6.74 % vs 7.29 % (20 % of 7.29 is 1.46 points;
-    # at a 5 cm step, with nothing saturating, 7.26 % vs 7.29 %). The x–y loops act on the centre of mass:
+    # measured on SY250: rise 0.574 s vs 0.557 s, overshoot 6.74 % vs 7.32 % (20 % of 7.32 is 1.46 points;
+    # at a 5 cm step, with nothing saturating, 7.26 % vs 7.32 %). The x–y loops act on the centre of mass:
     # the frame origin sits 24 mm below it and, measured there, a tilt moves it back by h·θ (a zero pair
     # at ±√(g/h), one in the right half plane), which the plant of the design does not contain.
     assert nl["RiseTime"] == pytest.approx(lin["RiseTime"], rel=0.2)
@@ -257,6 +257,108 @@ def test_peak_effort_closed_form():
     L, T, U = closed_loops(replace(g, d_on_measurement=True), plant, effort=True)
     m = loop_metrics(L, T, 0.3, U=U, step=2.0)
     assert m["peak_effort"] == pytest.approx(2.0 * 0.1, rel=0.05)  # Kp·step; the integral adds a little later
+
+
+def _sy250_loops(result) -> dict:
+    """``{loop: (gains, plant, t_final)}`` of SY250's designed roll/x cascade and altitude loop (t_final as the design's)."""
+    return {name: (result.loops[name].gains, result.loops[name].plant, t_final)
+            for name, t_final in (("rate_roll", 0.3), ("att_roll", 1.0), ("pos_x", 3.0), ("alt", 4.0))}
+
+
+@pytest.mark.parametrize("factor", [1.0 + 1e-12, 1.0 - 1e-12])
+def test_position_settling_time_is_not_round_off(sy250, factor):
+    # A Kp changed in its 12th digit must not move the settling time: on transfer-function polynomials
+    # (coefficients spanning ~1e10) it moved SY250's x-y settling time from 1.67 s to 1.72 s.
+    from dataclasses import replace
+
+    from racemj.analysis.design import closed_loops, loop_metrics
+
+    _, _, result = sy250
+    d = result.loops["pos_x"]
+    L, T, U = closed_loops(replace(d.gains, kp=d.gains.kp * factor), d.plant, effort=True)
+    m = loop_metrics(L, T, 3.0, U=U, step=result.requirements.of("pos_x").design_step)
+    assert abs(m["settling_time_s"] - d.metrics["settling_time_s"]) < 1e-6
+    for key in ("rise_time_s", "overshoot_pct", "gain_margin_db", "phase_margin_deg", "bandwidth_rad_s", "peak_effort"):
+        assert m[key] == pytest.approx(d.metrics[key], rel=1e-9), key
+
+
+def test_step_response_settles_on_the_dc_gain(sy250):
+    # the step response run long (40 time constants of the slowest closed-loop pole) ends on the closed
+    # loop's DC gain −C A⁻¹ B + D: the response has no numerical drift (the transfer-function one read
+    # 1.019 at 3 s for SY250's x-y loop, whose DC gain is 1)
+    from racemj.analysis.design import closed_loops, step_response_exact
+
+    _, _, result = sy250
+    for name, (g, plant, _) in _sy250_loops(result).items():
+        _, T, U = closed_loops(g, plant, effort=True)
+        for sys in (T, U):
+            slowest = np.min(-np.real(np.linalg.eigvals(sys.A)))
+            _, y = step_response_exact(sys, 40.0 / slowest, 4001)
+            dc = (sys.D - sys.C @ np.linalg.solve(sys.A, sys.B))[0, 0]
+            assert abs(y[0, -1] - dc) < 1e-9 * max(1.0, abs(dc)), name
+        assert (T.D - T.C @ np.linalg.solve(T.A, T.B))[0, 0] == pytest.approx(1.0, abs=1e-12)  # integrating plants
+
+
+def _feedthrough_case():
+    """A plant with direct feedthrough ((s + 3)/(s + 2)) under a PID with the derivative on the error: the
+    controller's and the plant's D meet in the loop."""
+    import control
+
+    from racemj.control.pid import PIDGains
+
+    return PIDGains(kp=2.0, ki=3.0, kd=0.05, n=80.0), control.ss(control.tf([1.0, 3.0], [1.0, 2.0]))
+
+
+def test_closed_loop_state_space_equals_the_transfer_function_formula(sy250):
+    # independent check of the interconnection: T = C_ref P/(1 + C P), U = C_ref/(1 + C P), L = C P, each
+    # evaluated pointwise from pid_tf and python-control's frequency response of the plant
+    from dataclasses import replace
+
+    from racemj.analysis.design import closed_loops
+    from racemj.control.pid import pid_tf
+
+    _, _, result = sy250
+    cases = dict(_sy250_loops(result))
+    g, plant = _feedthrough_case()
+    cases["feedthrough, D on error"] = (g, plant, None)
+    cases["feedthrough, D on measurement"] = (replace(g, d_on_measurement=True), plant, None)
+    for name, (g, plant, _) in cases.items():
+        L, T, U = closed_loops(g, plant, effort=True)
+        bw = result.loops[name].metrics["bandwidth_rad_s"] if name in result.loops else 5.0
+        for w in bw * np.array([0.01, 0.1, 0.5, 1.0, 2.0, 10.0, 100.0]):
+            s = 1j * w
+            p, c = plant(s), pid_tf(g)(s)
+            c_ref = pid_tf(replace(g, kd=0.0))(s) if g.d_on_measurement else c
+            for sys, want in ((T, c_ref * p / (1 + c * p)), (U, c_ref / (1 + c * p)), (L, c * p)):
+                assert abs(sys(s) - want) < 1e-9 * abs(want), (name, w)
+
+
+def test_step_and_margins_match_python_control(sy250):
+    # the exact step response and its metrics equal python-control's on the same state spaces (its
+    # zero-order-hold simulation, step_info on the samples); margins and bandwidth its margin/bandwidth
+    import control
+
+    from racemj.analysis.design import (bandwidth_ss, closed_loops, stability_margins_ss, step_metrics,
+                                        step_response_exact)
+
+    _, _, result = sy250
+    g, plant = _feedthrough_case()
+    cases = dict(_sy250_loops(result), feedthrough=(g, plant, 3.0))
+    for name, (g, plant, t_final) in cases.items():
+        L, T = closed_loops(g, plant)
+        t, y = step_response_exact(T, t_final, 500)
+        ref = np.squeeze(control.step_response(T, t).outputs)
+        assert np.max(np.abs(y[0] - ref)) < 1e-9, name
+        info = control.step_info(ref, t, SettlingTimeThreshold=0.02, RiseTimeLimits=(0.1, 0.9))
+        m = step_metrics(t, y[0])
+        for key, ref_key in (("rise_time_s", "RiseTime"), ("settling_time_s", "SettlingTime"),
+                             ("overshoot_pct", "Overshoot"), ("peak_time_s", "PeakTime")):
+            assert m[key] == pytest.approx(info[ref_key], rel=1e-9, abs=1e-9), (name, key)
+        gm, pm, w_gm, w_pm = stability_margins_ss(L)
+        gm_ref, pm_ref, w_gm_ref, w_pm_ref = control.margin(L)
+        # python-control goes through the polynomials of L: agreement to 1e-6, not to round-off
+        assert (gm, pm, w_gm, w_pm) == pytest.approx((gm_ref, pm_ref, w_gm_ref, w_pm_ref), rel=1e-6, nan_ok=True), name
+        assert bandwidth_ss(T) == pytest.approx(float(control.bandwidth(T)), rel=1e-6), name
 
 
 def test_settling_bound_matches_python_control():

@@ -4,7 +4,13 @@ For every loop the feedback controller is the continuous PID ``C(s)`` (:func:`ra
 with derivative on measurement the reference path is only ``Kp + Ki/s``, so the closed loop from the
 reference is ``T = C_ref P / (1 + C P)`` and the margins are those of ``L = C P``. Plants are the
 analytic hover plants of :mod:`racemj.analysis.linearize` (motor lag, sample-and-hold and actuation
-delays as Padé approximants).
+delays as Padé approximants), as state spaces; each outer plant contains the inner closed loop's.
+
+Evaluation is state space end to end (:func:`closed_loops`): the PID is one two-input controller
+``(r, y) → u`` (:func:`~racemj.control.pid.pid_state_space`), the loop is closed on the matrices, and the
+step response is the exact zero-order-hold one (:func:`step_response_exact`), so metrics do not move
+with round-off. Margins and bandwidth keep python-control's definitions (:func:`stability_margins_ss`,
+:func:`bandwidth_ss`), from the state-space frequency response.
 
 Search (a small grid per loop, structured so each candidate is a physically sensible shape):
 
@@ -55,7 +61,8 @@ class LoopDesign:
 
     Attributes:
         name: loop name (:data:`~racemj.control.gains.LOOP_NAMES`).  gains: its PID gains.
-        plant: plant P(s).  open_loop: L = C P.  closed_loop: reference → output T(s).
+        plant: plant P(s).  open_loop: L = C P.  closed_loop: reference → output T(s) (``control.StateSpace``,
+            :func:`closed_loops`).
         metrics: dict of :data:`METRIC_KEYS` (s, %, dB, deg, rad/s; inf margin = no crossing).
         misses: one reason per unmet requirement (empty: pass).
         why: per miss, what meeting it would cost: the closest candidate of the search that meets that
@@ -111,53 +118,313 @@ def _json_number(x: float):
 
 
 # -- evaluation -----------------------------------------------------------------------------------------------
-def closed_loops(gains: PIDGains, plant, effort: bool = False):
-    """``(L, T)``: open loop C·P and the reference → output closed loop (derivative on measurement aware).
+# Every loop is a state space end to end: plants chained factor by factor (linearize.series_ss), the PID as
+# one two-input controller (pid_state_space), the loop closed on the matrices. The transfer-function
+# polynomials of a nested loop span ~10 decades in their coefficients, so their step responses moved with
+# round-off (Kp changed in its 15th digit moved SY250's x-y settling time by 48 ms).
+def _balanced(A, B, C):
+    """``(A, B, C)`` after an exact power-of-two diagonal state scaling that balances A (no round-off)."""
+    from scipy.linalg import matrix_balance
 
-    With ``effort`` also the reference → controller output ``U = C_ref − C·T`` (``u = C_ref r − C y``),
-    returned third.
+    if A.shape[0] == 0:
+        return A, B, C
+    _, (scale, _) = matrix_balance(A, permute=False, separate=True)
+    return A / scale[:, None] * scale[None, :], B / scale[:, None], C * scale[None, :]
+
+
+def _close_loop(plant, controller):
+    """Closed loop of an SISO plant ``(A, B, C, D)`` and a controller ``(r, y) → u``: ``(A, B, C, D)`` with
+    input r, outputs (y, u), states (plant, controller). Direct feedthrough of both is allowed
+    (well posed while ``1 − D_cy D_p ≠ 0``)."""
+    Ap, Bp, Cp, Dp = plant
+    Ac, Bc, Cc, Dc = controller
+    bcr, bcy = Bc[:, :1], Bc[:, 1:]
+    dcr, dcy, dp = Dc[0, 0], Dc[0, 1], Dp[0, 0]
+    delta = 1.0 - dcy * dp  # u = Cc xc + dcr r + dcy (Cp xp + dp u)
+    if abs(delta) < 1e-12:
+        raise ValueError("closed loop is not well posed: 1 - D_controller,y * D_plant = 0")
+    ku_x = np.hstack([dcy * Cp, Cc]) / delta  # u = ku_x x + ku_r r
+    ku_r = dcr / delta
+    ky_x = np.hstack([Cp, np.zeros_like(Cc)]) + dp * ku_x  # y = Cp xp + dp u
+    ky_r = dp * ku_r
+    n_p, n_c = Ap.shape[0], Ac.shape[0]
+    A = np.block([[Ap, np.zeros((n_p, n_c))], [np.zeros((n_c, n_p)), Ac]]) + np.vstack([Bp @ ku_x, bcy @ ky_x])
+    B = np.vstack([Bp * ku_r, bcr + bcy * ky_r])
+    return A, B, np.vstack([ky_x, ku_x]), np.array([[ky_r], [ku_r]])
+
+
+def _open_loop(plant, controller):
+    """``L = C·P`` as ``(A, B, C, D)``: the plant, then the controller's feedback path (−u per unit y)."""
+    Ap, Bp, Cp, Dp = plant
+    Ac, Bc, Cc, Dc = controller
+    bcy, dcy = Bc[:, 1:], Dc[0, 1]
+    n_p, n_c = Ap.shape[0], Ac.shape[0]
+    A = np.block([[Ap, np.zeros((n_p, n_c))], [bcy @ Cp, Ac]])
+    return A, np.vstack([Bp, bcy @ Dp]), -np.hstack([dcy * Cp, Cc]), -dcy * Dp
+
+
+def _matrices(sys) -> tuple:
+    """``(A, B, C, D)`` float arrays of a ``control.StateSpace`` (transfer functions are realised) or a tuple."""
+    import control
+
+    if not isinstance(sys, tuple):
+        sys = control.ss(sys)
+        sys = (sys.A, sys.B, sys.C, sys.D)
+    return tuple(np.asarray(m, dtype=float) for m in sys)
+
+
+def closed_loops(gains: PIDGains, plant, effort: bool = False):
+    """``(L, T)`` as ``control.StateSpace``: open loop C·P (margins) and reference → output T.
+
+    The PID is the two-input controller of :func:`~racemj.control.pid.pid_state_space` (the derivative on
+    the measurement exact, no cancelled integrator), so ``T = C_ref P / (1 + C P)`` without forming a
+    polynomial. With ``effort`` also reference → controller output ``U`` (T's states), returned third.
+    ``plant``: SISO ``control.StateSpace`` or ``TransferFunction``, controller output → measurement.
     """
     import control
 
-    from ..control.pid import pid_tf
+    from ..control.pid import pid_state_space
 
-    C = pid_tf(gains)
-    L = C * plant
-    if gains.d_on_measurement:
-        C_ref = pid_tf(replace(gains, kd=0.0))
-    else:
-        C_ref = C
-    T = control.minreal(C_ref * plant / (1 + L), verbose=False)
-    if not effort:
-        return L, T
-    U = control.minreal(C_ref - C * T, verbose=False)
-    return L, T, U
+    p, k = _matrices(plant), pid_state_space(gains)
+    A, B, C, D = _close_loop(p, k)
+    L, T = control.ss(*_open_loop(p, k)), control.ss(A, B, C[:1], D[:1])
+    return (L, T, control.ss(A, B, C[1:], D[1:])) if effort else (L, T)
+
+
+def step_response_exact(sys, t_final: float, n_points: int = 500) -> tuple[np.ndarray, np.ndarray]:
+    """Unit-step response of a continuous state space on ``linspace(0, t_final, n_points)``: ``(t, y)``,
+    ``y`` of shape (n_outputs, n_points). ``sys``: ``control.StateSpace`` or ``(A, B, C, D)``, input 0.
+
+    Exact at the samples: the input is constant between them, so the zero-order-hold discretisation
+    ``x_{k+1} = Φ x_k + Γ``, ``[Φ Γ] = expm([[A, B], [0, 0]] h)``, is the solution. One ``expm`` (of the
+    balanced matrix), then the recursion unrolled by doubling, ``x_{m+j} = Φ^m x_j + x_m`` (log₂ n products).
+    """
+    from scipy.linalg import expm
+
+    A, B, C, D = _matrices(sys)
+    A, B, C = _balanced(A, B[:, :1], C)
+    t = np.linspace(0.0, t_final, n_points)
+    n = A.shape[0]
+    if n == 0:
+        return t, np.repeat(D[:, :1], n_points, axis=1)
+    M = np.zeros((n + 1, n + 1))
+    M[:n, :n], M[:n, n:] = A * (t[1] - t[0]), B * (t[1] - t[0])
+    E = expm(M)
+    phi, X = E[:n, :n], np.zeros((n, n_points))  # X[:, k] = x(t_k), x(0) = 0
+    X[:, 1] = E[:n, n]
+    m = 1  # X[:, :m + 1] known, phi = Φ^m
+    while m + 1 < n_points:
+        k = min(m, n_points - 1 - m)
+        X[:, m + 1:m + 1 + k] = phi @ X[:, 1:k + 1] + X[:, m:m + 1]
+        m, phi = m + k, phi @ phi
+    return t, C @ X + D[:, :1]
+
+
+def step_metrics(t: np.ndarray, y: np.ndarray, settling: float = 0.02, rise=(0.1, 0.9)) -> dict:
+    """Rise (10–90 %), 2 % settling and peak time (s) and overshoot (%) of a step response ``y(t)``, shape (n,).
+
+    The definitions of ``control.step_info`` on response data: final value = the last sample; settling
+    time = the sample after the last one outside the band; rise and peak times are sample times;
+    ``inf`` for a rise the response never completes.
+    """
+    final = y[-1]
+    sgn = np.sign(final)
+    lo, hi = (np.nonzero(sgn * (y - f * final) >= 0)[0] for f in rise)
+    outside = np.nonzero(np.abs(y / final - 1.0) >= settling)[0]
+    settled = 0 if outside.size == 0 else outside[-1] + 1
+    dy = abs((sgn * y).max()) - abs(final)
+    return dict(rise_time_s=float(t[hi[0]] - t[lo[0]]) if lo.size and hi.size else math.inf,
+                settling_time_s=float(t[settled]) if settled < len(t) else math.inf,
+                overshoot_pct=float(abs(100.0 * dy / final)) if dy > 0 else 0.0,
+                peak_time_s=float(t[np.abs(y).argmax()]))
+
+
+def _ss_response(sys):
+    """``ω → G(jω)`` (rad/s → complex, vectorised) of an SISO state space, by solving ``(jωI − A) x = B``."""
+    A, B, C, D = _matrices(sys)
+    A, B, C = _balanced(A, B[:, :1], C[:1])
+    n, c, d = A.shape[0], C[0], complex(D[0, 0])
+    eye = np.eye(n)
+
+    def response(w):
+        w = np.atleast_1d(np.asarray(w, dtype=float))
+        if n == 0:
+            return np.full(w.shape, d)
+        x = np.linalg.solve(1j * w[:, None, None] * eye - A, np.broadcast_to(B, (w.size, n, 1)))
+        return x[..., 0] @ c + d
+
+    return response
+
+
+def _frequency_grid(pole_magnitudes, per_decade: int = 100) -> np.ndarray:
+    """Log grid (rad/s) from two decades below the slowest to two above the fastest non-zero pole."""
+    mags = np.asarray(pole_magnitudes, dtype=float)
+    mags = mags[mags > 1e-9]
+    lo, hi = (np.floor(np.log10(mags.min())) - 2, np.ceil(np.log10(mags.max())) + 2) if mags.size else (-2.0, 4.0)
+    return np.logspace(lo, hi, int(round((hi - lo) * per_decade)) + 1)
+
+
+def _refine(f, a: float, b: float) -> float:
+    """The root of ``f`` in the bracket [a, b] (rad/s), to round-off (Brent's method)."""
+    from scipy.optimize import brentq
+
+    return float(brentq(f, a, b, xtol=1e-14 * a, rtol=4 * np.finfo(float).eps))
+
+
+_GM_SEARCH = 1.0
+"""Phase crossovers are refined nearest-first (by |ln|L|| on the grid) until the next is this much farther
+(ln units, a factor 2.7 in |L|): a grid step (2.3 % in ω) moves |L| by far less."""
+
+
+def _margins(response, w: np.ndarray, g: np.ndarray) -> tuple[float, float, float, float]:
+    """``(gm, pm, w_gm, w_pm)`` of an open loop with ``response(ω) = L(jω)``, sampled ``g`` on grid ``w``."""
+    gm, w_gm, best = math.inf, math.nan, math.inf
+    brackets = np.nonzero(g.imag[:-1] * g.imag[1:] <= 0.0)[0]
+    near = np.minimum(np.abs(np.log(np.abs(g[brackets]))), np.abs(np.log(np.abs(g[brackets + 1]))))
+    for i, est in sorted(zip(brackets, near), key=lambda x: x[1]):
+        if est > best + _GM_SEARCH:
+            break
+        if g[i].imag == 0.0 or g[i + 1].imag == 0.0:  # on a grid point
+            wx = w[i] if g[i].imag == 0.0 else w[i + 1]
+        else:
+            wx = _refine(lambda x: response(x)[0].imag, w[i], w[i + 1])
+        lx = response(wx)[0]
+        if lx.real <= 0.0 and abs(math.log(abs(lx))) < best:  # on the negative real axis
+            gm, w_gm, best = 1.0 / abs(lx), float(wx), abs(math.log(abs(lx)))
+    pm, w_pm = math.inf, math.nan
+    mag = np.log(np.abs(g))
+    for i in np.nonzero(mag[:-1] * mag[1:] < 0.0)[0]:
+        wx = _refine(lambda x: math.log(abs(response(x)[0])), w[i], w[i + 1])
+        px = float(np.remainder(np.angle(response(wx)[0], deg=True), 360.0) - 180.0)
+        if abs(px) < abs(pm):
+            pm, w_pm = px, wx
+    return gm, pm, w_gm, w_pm
+
+
+def _bandwidth(response, w: np.ndarray, g: np.ndarray, dc: float, dbdrop: float = -3.0) -> float:
+    """First ω (rad/s) where |T(jω)| is ``dbdrop`` dB below |dc|: the first grid sample below, refined from
+    the one before (``control.bandwidth``); inf if it never drops. ``response(ω) = T(jω)``, ``g`` on ``w``."""
+    level = abs(dc) * 10.0 ** (dbdrop / 20.0)
+    below = np.nonzero(np.abs(g) - level < 0.0)[0]
+    if not below.size:
+        return math.inf
+    if below[0] == 0:
+        return float(w[0])
+    i = below[0]
+    return _refine(lambda x: abs(response(x)[0]) - level, w[i - 1], w[i])
+
+
+def stability_margins_ss(L, w: np.ndarray | None = None) -> tuple[float, float, float, float]:
+    """``(gm, pm, w_gm, w_pm)`` of an SISO open loop L (state space or transfer function).
+
+    The definitions of ``control.margin``: of the phase crossovers (L(jω) on the negative real axis), the
+    one whose gain margin 1/|L| is nearest 1 (``gm``, absolute; inf: none); of the gain crossovers
+    (|L(jω)| = 1), the one whose phase margin ``(∠L mod 360°) − 180°`` is nearest 0 (``pm``, deg; inf: none);
+    their frequencies in rad/s (nan: none). Crossings are bracketed on the grid ``w`` (default: 100 per
+    decade around L's poles, :func:`_frequency_grid`) and refined on the state-space L(jω), so two
+    crossings within one grid step would be missed.
+    """
+    A = _matrices(L)[0]
+    w = _frequency_grid(np.abs(np.linalg.eigvals(A)) if A.shape[0] else ()) if w is None else w
+    response = _ss_response(L)
+    return _margins(response, w, response(w))
+
+
+def bandwidth_ss(T, w: np.ndarray | None = None) -> float:
+    """``control.bandwidth`` of a stable SISO closed loop T (rad/s; see :func:`_bandwidth`), its state-space
+    frequency response bracketed on ``w`` (default: 100 per decade around T's poles)."""
+    A, B, C, D = _matrices(T)
+    w = _frequency_grid(np.abs(np.linalg.eigvals(A)) if A.shape[0] else ()) if w is None else w
+    response = _ss_response(T)
+    return _bandwidth(response, w, response(w), _dc_gain(A, B, C, D)[0, 0])
+
+
+def _dc_gain(A, B, C, D) -> np.ndarray:
+    """``D − C A⁻¹ B`` of a stable state space (A non-singular)."""
+    return D - C @ np.linalg.solve(A, B) if A.shape[0] else D
+
+
+def _metrics(closed, t_final: float, n_points: int, step: float, open_response, closed_response,
+             w: np.ndarray) -> dict:
+    """:data:`METRIC_KEYS` of a loop: ``closed`` = ``(A, B, C, D)`` with outputs (y[, u]) of a reference
+    step; ``open_response(ω) = L(jω)``, ``closed_response(ω) = T(jω)``, both sampled on grid ``w`` (rad/s)."""
+    out = dict.fromkeys(METRIC_KEYS, math.nan)
+    A, B, C, D = closed
+    if A.shape[0] and np.any(np.real(np.linalg.eigvals(A)) >= -1e-9):
+        return out
+    t, y = step_response_exact(closed, t_final, n_points)
+    out.update(step_metrics(t, y[0]))
+    gm, pm, _, _ = _margins(open_response, w, open_response(w))
+    out.update(gain_margin_db=float(20 * math.log10(gm)) if gm and math.isfinite(gm) and gm > 0 else math.inf,
+               phase_margin_deg=float(pm) if math.isfinite(pm) else math.inf,
+               bandwidth_rad_s=_bandwidth(closed_response, w, closed_response(w), _dc_gain(A, B, C, D)[0, 0]))
+    if y.shape[0] > 1:
+        out["peak_effort"] = float(np.max(np.abs(y[1]))) * step
+    return out
 
 
 def loop_metrics(L, T, t_final: float, n_points: int = 500, U=None, step: float = 1.0) -> dict:
     """Step, margin and bandwidth metrics of a loop (see :data:`METRIC_KEYS`); NaN where unstable.
 
-    ``U`` (reference → controller output) gives ``peak_effort`` for a reference step of size ``step``.
+    ``L``, ``T`` and ``U`` (reference → controller output, for ``peak_effort`` of a reference step of size
+    ``step``) as from :func:`closed_loops` (state spaces; transfer functions are realised). Stability from
+    the eigenvalues of T's A; the step response exact at ``n_points`` samples on [0, t_final] s
+    (:func:`step_response_exact`); margins and bandwidth from the state-space frequency responses on the
+    grid of L's poles (:func:`stability_margins_ss`, :func:`_bandwidth`).
     """
-    import control
-
-    out = dict.fromkeys(METRIC_KEYS, math.nan)
-    poles = control.poles(T)
-    if np.any(np.real(poles) >= -1e-9):
-        return out
-    t = np.linspace(0.0, t_final, n_points)
-    resp = control.step_response(T, t)
-    info = control.step_info(resp.outputs, resp.time, SettlingTimeThreshold=0.02, RiseTimeLimits=(0.1, 0.9))
-    gm, pm, _, _ = control.margin(L)
-    out.update(rise_time_s=float(info["RiseTime"]), settling_time_s=float(info["SettlingTime"]),
-               overshoot_pct=float(info["Overshoot"]), peak_time_s=float(info["PeakTime"]),
-               gain_margin_db=float(20 * math.log10(gm)) if gm and math.isfinite(gm) and gm > 0 else math.inf,
-               phase_margin_deg=float(pm) if math.isfinite(pm) else math.inf,
-               bandwidth_rad_s=float(control.bandwidth(T)))
+    A, B, C, D = _matrices(T)
+    closed = (A, B, C, D)
     if U is not None:
-        u = control.step_response(U, t)
-        out["peak_effort"] = float(np.max(np.abs(np.squeeze(u.outputs)))) * step
-    return out
+        Au, Bu, Cu, Du = _matrices(U)
+        if not (np.array_equal(Au, A) and np.array_equal(Bu, B)):  # a U of its own realisation
+            out = loop_metrics(L, T, t_final, n_points, step=step)
+            if math.isnan(out["rise_time_s"]):
+                return out
+            return dict(out, peak_effort=float(np.max(np.abs(step_response_exact(U, t_final, n_points)[1][0]))) * step)
+        closed = (A, B, np.vstack([C, Cu]), np.vstack([D, Du]))  # same states: one response gives y and u
+    AL = _matrices(L)[0]
+    w = _frequency_grid(np.abs(np.linalg.eigvals(AL)) if AL.shape[0] else ())
+    return _metrics(closed, t_final, n_points, step, _ss_response(L), _ss_response(T), w)
+
+
+def _plant_loop_metrics(plant):
+    """``metrics(gains, t_final, n_points=500, step=1.0)``: :func:`loop_metrics` of ``plant`` closed by ``gains``,
+    for the candidates of one search. ``P(jω)`` is sampled once per grid (the grid of L's poles: P's and
+    the controller's), so a candidate's L = C·P and T = C_ref P/(1 + C P) on it cost a few vector operations;
+    refinements off the grid solve with P."""
+    from ..control.pid import pid_state_space
+
+    matrices = _matrices(plant)
+    response = _ss_response(matrices)
+    poles = np.abs(np.linalg.eigvals(matrices[0])) if matrices[0].shape[0] else np.zeros(0)
+    sampled: dict = {}
+
+    def metrics(gains: PIDGains, t_final: float, n_points: int = 500, step: float = 1.0) -> dict:
+        k = pid_state_space(gains)
+        w = _frequency_grid(np.concatenate([poles, np.abs(np.diag(k[0]))]))
+        key = (w[0], w[-1], w.size)
+        if key not in sampled:
+            sampled[key] = response(w)
+        p_grid = sampled[key]
+
+        def controller(x):
+            """(C(jω), C_ref(jω)): the feedback part (from −y) and the reference part; the PID's A is diagonal."""
+            s = 1j * np.atleast_1d(x)
+            r = k[1] / (s[:, None, None] - np.diag(k[0])[None, :, None])  # (ω, state, input)
+            c = np.einsum("s,wsi->wi", k[2][0], r) + k[3][0]
+            return -c[:, 1], c[:, 0]
+
+        def open_response(x):
+            return controller(x)[0] * (p_grid if x is w else response(x))
+
+        def closed_response(x):
+            c, c_ref = controller(x)
+            p = p_grid if x is w else response(x)
+            return c_ref * p / (1.0 + c * p)
+
+        return _metrics(_close_loop(matrices, k), t_final, n_points, step, open_response, closed_response, w)
+
+    return metrics
 
 
 def check_metrics(metrics: dict, req, inner_bw: float | None, separation: float,
@@ -230,39 +497,51 @@ def gains_text(g: PIDGains) -> str:
     return f"kp={g.kp:.3g} ki={g.ki:.3g} kd={g.kd:.3g} N={g.n:g}, {mode}"
 
 
-def explain_misses(misses, evaluated) -> tuple[str, ...]:
-    """For each miss, the closest candidate of the search meeting that requirement and what it misses.
+def _miss_explainer(evaluated):
+    """``key → explanation`` over one search's ``evaluated`` (see :func:`explain_misses`), memoised: every
+    failing candidate of a search asks about the same few requirements."""
+    seen = [({_miss_key(m) for m in e[1]}, "closed loop unstable" in e[1]) for e in evaluated]
+    cache: dict = {}
 
-    ``evaluated`` is a list of ``(gains, misses, violation)`` of every candidate tried. When the search
-    holds candidates with the derivative on the error and on the measurement, the closest of each kind is
-    named (the kind decides whether a reference step kicks the output).
-    """
-    out = []
-    for miss in misses:
-        key = _miss_key(miss)
-        meeting = [e for e in evaluated
-                   if key not in {_miss_key(m) for m in e[1]} and "closed loop unstable" not in e[1]]
+    def explain(key: str) -> str:
+        if key in cache:
+            return cache[key]
+        meeting = [e for e, (keys, unstable) in zip(evaluated, seen) if key not in keys and not unstable]
         if not meeting:
-            out.append(f"{key}: no candidate of the search meets it")
-            continue
+            cache[key] = f"{key}: no candidate of the search meets it"
+            return cache[key]
         parts = []
         for d_on_meas in (True, False):
             kind = [e for e in meeting if e[0].d_on_measurement == d_on_meas]
             if kind:
                 g, m, _ = min(kind, key=lambda e: e[2])
                 parts.append(f"{gains_text(g)} meets it but misses " + "; ".join(m))
-        out.append(f"{key}: " + " | ".join(parts))
-    return tuple(out)
+        cache[key] = f"{key}: " + " | ".join(parts)
+        return cache[key]
+
+    return explain
+
+
+def explain_misses(misses, evaluated, explain=None) -> tuple[str, ...]:
+    """For each miss, the closest candidate of the search meeting that requirement and what it misses.
+
+    ``evaluated`` is a list of ``(gains, misses, violation)`` of every candidate tried. When the search
+    holds candidates with the derivative on the error and on the measurement, the closest of each kind is
+    named (the kind decides whether a reference step kicks the output). ``explain``: a
+    :func:`_miss_explainer` of ``evaluated`` to share between the candidates of one search.
+    """
+    explain = explain if explain is not None else _miss_explainer(evaluated)
+    return tuple(explain(_miss_key(miss)) for miss in misses)
 
 
 def _ranked(name, candidates, plant, req, inner_bw, separation, t_final, prefer_fast: bool,
-            effort_limit: float = math.inf) -> list:
-    """Every candidate as a :class:`LoopDesign`, best first, each miss explained (see :func:`_choose`)."""
+            effort_limit: float = math.inf, n_best: int = 1) -> list:
+    """The ``n_best`` best candidates as :class:`LoopDesign`, best first, each miss explained (see :func:`_choose`)."""
+    metrics = _plant_loop_metrics(plant)
     scored = []
     evaluated = []
     for i, g in enumerate(candidates):
-        L, T, U = closed_loops(g, plant, effort=True)
-        m = loop_metrics(L, T, t_final, U=U, step=req.design_step)
+        m = metrics(g, t_final, step=req.design_step)
         misses = check_metrics(m, req, inner_bw, separation, effort_limit)
         violation = _violation(m, req, inner_bw, separation, effort_limit)
         evaluated.append((g, misses, violation))
@@ -274,10 +553,15 @@ def _ranked(name, candidates, plant, req, inner_bw, separation, t_final, prefer_
             key = (0, (0.0 if buffered else 1.0) - m["bandwidth_rad_s"] * 1e-6)
         else:
             key = (0, _centre_distance(m, req))
-        scored.append((key, i, LoopDesign(name=name, gains=g, plant=plant, open_loop=L, closed_loop=T, metrics=m,
-                                          misses=misses, effort_limit=effort_limit)))
+        scored.append((key, i, g, m, misses))
     scored.sort(key=lambda x: (x[0], x[1]))
-    return [d if not d.misses else replace(d, why=explain_misses(d.misses, evaluated)) for _, _, d in scored]
+    explain = _miss_explainer(evaluated)
+    best = []
+    for _, _, g, m, misses in scored[:n_best]:  # the linear models only for the designs handed on
+        L, T = closed_loops(g, plant)
+        best.append(LoopDesign(name=name, gains=g, plant=plant, open_loop=L, closed_loop=T, metrics=m, misses=misses,
+                               why=explain_misses(misses, evaluated, explain), effort_limit=effort_limit))
+    return best
 
 
 def _choose(name, candidates, plant, req, inner_bw, separation, t_final, prefer_fast: bool,
@@ -470,7 +754,7 @@ def design_airframe(vehicle, requirements: Requirements | None = None, *, sim=No
     rate_ranked = _ranked("rate_roll", _rate_candidates("rate_roll", base.rate_roll, plants.inertia[0], tau,
                                                         (0.2, 0.25, 0.3, 0.4, 0.5, 0.75, 1.0)),
                           plants.rate_plant(0), req.of("rate_roll"), None, sep, 0.3, prefer_fast=True,
-                          effort_limit=lim("rate_roll") / max(1.0, pitch_factor))
+                          effort_limit=lim("rate_roll") / max(1.0, pitch_factor), n_best=_BACKTRACK)
     def attitude(name, inner: LoopDesign) -> LoopDesign:
         return _choose(name, _attitude_candidates(name, base.loop(name)), plants.attitude_plant(inner.closed_loop),
                        req.of(name), inner.metrics["bandwidth_rad_s"], sep, 1.0, prefer_fast=True,
@@ -572,12 +856,12 @@ def write_design_plots(result: DesignResult, out_dir) -> list:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             fr = control.frequency_response(d.open_loop, omega)
-            gm, pm, _sm, w_pc, w_gc, _wms = control.stability_margins(d.open_loop)
+            gm, pm, w_pc, w_gc = stability_margins_ss(d.open_loop)  # the margins the table prints
             rl = control.root_locus_map(d.open_loop)
             poles = control.poles(d.closed_loop)
             t_end = max(4.0 * (d.metrics["settling_time_s"] if math.isfinite(d.metrics["settling_time_s"]) else 1.0),
                         0.05)
-            resp = control.step_response(d.closed_loop, np.linspace(0.0, t_end, 800))
+            t_step, y_step = step_response_exact(d.closed_loop, t_end, 800)
         mag_db = 20 * np.log10(np.maximum(np.squeeze(fr.magnitude), 1e-300))
         phase_deg = np.degrees(np.unwrap(np.squeeze(fr.phase)))
 
@@ -626,7 +910,7 @@ def write_design_plots(result: DesignResult, out_dir) -> list:
 
         fig = Figure(figsize=(7, 4), layout="constrained")
         ax = fig.subplots()
-        ax.plot(resp.time, np.squeeze(resp.outputs), label="linear closed loop")
+        ax.plot(t_step, y_step[0], label="linear closed loop")
         ax.axhline(1.0, color="k", lw=0.5)
         ax.set_xlabel("time t (s)")
         ax.set_ylabel(f"output / step (a unit step{', ' + ref_unit if ref_unit else ''})")
@@ -638,5 +922,6 @@ def write_design_plots(result: DesignResult, out_dir) -> list:
     return paths
 
 
-__all__ = ["DesignResult", "LoopDesign", "METRIC_KEYS", "check_metrics", "closed_loops", "design_airframe",
-           "effort_limit", "explain_misses", "gains_text", "settling_bound", "loop_metrics", "save_tuned_gains", "write_design_plots"]
+__all__ = ["DesignResult", "LoopDesign", "METRIC_KEYS", "bandwidth_ss", "check_metrics", "closed_loops",
+           "design_airframe", "effort_limit", "explain_misses", "gains_text", "loop_metrics", "save_tuned_gains",
+           "settling_bound", "stability_margins_ss", "step_metrics", "step_response_exact", "write_design_plots"]

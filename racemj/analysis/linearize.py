@@ -28,7 +28,9 @@ Two independent routes, checked against each other in the tests:
       altitude          z/a_cmd    = M(s) e^{−s T_alt/2} / s²   (the loop outputs a specific
                         force in m/s², multiplied by the mass before the mixer, so 1/(m s²) · m)
 
-Delays enter the python-control models as Padé approximants (:data:`PADE_ORDER`).
+Delays enter the python-control models as Padé approximants (:data:`PADE_ORDER`). The plants are
+``control.StateSpace`` chains of the factors' own small realisations (:func:`series_ss`), never the
+polynomials of their product, whose coefficients span ~10 decades once the loops are nested.
 """
 
 from __future__ import annotations
@@ -42,6 +44,26 @@ from ..physics.steady import rotor_time_constant
 
 PADE_ORDER = 2
 """Order of the Padé approximant of each loop delay (delays ≤ a few ms: order 2 is exact to far above crossover)."""
+
+
+def series_ss(*factors):
+    """The product of SISO factors (transfer functions or state spaces) as one ``control.StateSpace``.
+
+    Each factor is realised on its own and balanced by an exact power-of-two state scaling
+    (``scipy.linalg.matrix_balance``), then the chain is composed block-triangularly: the product's
+    polynomials (ill-conditioned for a nested loop) are never formed.
+    """
+    import control
+    from scipy.linalg import matrix_balance
+
+    out = None
+    for f in factors:
+        f = control.ss(f)
+        if f.nstates:
+            _, (scale, _) = matrix_balance(f.A, permute=False, separate=True)
+            f = control.ss(f.A / scale[:, None] * scale[None, :], f.B / scale[:, None], f.C * scale[None, :], f.D)
+        out = f if out is None else out * f
+    return out
 
 
 def spin_axis_inertia(model: mujoco.MjModel, n: int) -> float:
@@ -179,13 +201,14 @@ class LoopPlants:
         actuator = self.motor_lag()
         if axis == 2:
             actuator = control.tf([self.tau_motor * self.yaw_lead, 1.0], [self.tau_motor, 1.0])
-        return actuator * self.delay(0.5 * self.t_rate + self.t_actuation) * control.tf([1.0], [self.inertia[axis], 0.0])
+        return series_ss(actuator, self.delay(0.5 * self.t_rate + self.t_actuation),
+                         control.tf([1.0], [self.inertia[axis], 0.0]))
 
     def attitude_plant(self, rate_closed_loop):
         """Angle / angle-rate command (rad per rad/s): the closed rate loop, the attitude hold, 1/s."""
         import control
 
-        return rate_closed_loop * self.delay(0.5 * self.t_att) * control.tf([1.0], [1.0, 0.0])
+        return series_ss(rate_closed_loop, self.delay(0.5 * self.t_att), control.tf([1.0], [1.0, 0.0]))
 
     def position_plant(self, attitude_closed_loop, at_origin: bool = False):
         """x (or y) of the centre of mass / commanded acceleration (m per m/s²): tilt a/g through the closed
@@ -195,14 +218,15 @@ class LoopPlants:
         from ..conventions import GRAVITY
 
         h = self.com_height if at_origin else 0.0
-        return attitude_closed_loop * self.delay(0.5 * self.t_pos) * control.tf([-h / GRAVITY, 0.0, 1.0],
-                                                                                  [1.0, 0.0, 0.0])
+        return series_ss(attitude_closed_loop, self.delay(0.5 * self.t_pos),
+                         control.tf([-h / GRAVITY, 0.0, 1.0], [1.0, 0.0, 0.0]))
 
     def altitude_plant(self):
         """z / commanded vertical specific force (m per m/s²): motor lag, hold, 1/s² (mass cancels)."""
         import control
 
-        return self.motor_lag() * self.delay(0.5 * self.t_alt + self.t_actuation) * control.tf([1.0], [1.0, 0.0, 0.0])
+        return series_ss(self.motor_lag(), self.delay(0.5 * self.t_alt + self.t_actuation),
+                         control.tf([1.0], [1.0, 0.0, 0.0]))
 
 
 def loop_plants(sim, gains=None) -> LoopPlants:
@@ -238,4 +262,4 @@ def analytic_rate_jacobian(sim, rotor_speed: np.ndarray) -> np.ndarray:
 
 
 __all__ = ["HoverLinearization", "LoopPlants", "PADE_ORDER", "analytic_rate_jacobian", "linearize_hover",
-           "loop_plants", "spin_axis_inertia"]
+           "loop_plants", "series_ss", "spin_axis_inertia"]

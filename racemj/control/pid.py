@@ -260,3 +260,34 @@ def pid_tf(g: PIDGains, dt: float | None = None):
 
     num, den = pid_transfer_function(g, dt)
     return control.tf(num, den) if dt is None else control.tf(num, den, dt)
+
+
+def pid_state_space(g: PIDGains) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The continuous PID as one two-input controller ``(r, y) → u``: ``(A, B, C, D)``, limits ignored.
+
+    One integrator and one derivative filter serve both inputs (d = r − y, or −y with
+    ``d_on_measurement``)::
+
+        x_i' = r − y              (error·s; only with Ki > 0)
+        x_f' = N (d − x_f)        (d low-passed by N/(s + N); only with Kd > 0)
+        u    = Kp (r − y) + Ki x_i + Kd N (d − x_f)
+
+    so ``u = C_ref(s) r − C(s) y`` with ``C`` = :func:`pid_tf` and ``C_ref = C`` (or ``Kp + Ki/s`` with the
+    derivative on the measurement) from shared states, so a loop closed with it has no integrator pole
+    that a separate ``C_ref`` and ``C`` would leave to be cancelled at s = 0.
+    Terms with zero gain carry no state (an unused integrator would be an unobservable pole at 0).
+    Shapes: A (n, n), B (n, 2) columns (r, y), C (1, n), D (1, 2); n = 0, 1 or 2.
+    """
+    d_ref = 0.0 if g.d_on_measurement else 1.0  # how the differentiated signal d sees r (y: always −1)
+    a, b, c = [], [], []
+    if g.ki != 0.0:
+        a.append(0.0)
+        b.append((1.0, -1.0))
+        c.append(g.ki)
+    if g.kd != 0.0:
+        a.append(-g.n)
+        b.append((g.n * d_ref, -g.n))
+        c.append(-g.kd * g.n)
+    kdn = g.kd * g.n
+    return (np.diag(a).reshape(len(a), len(a)), np.array(b, dtype=float).reshape(len(a), 2),
+            np.array(c, dtype=float).reshape(1, len(a)), np.array([[g.kp + kdn * d_ref, -(g.kp + kdn)]]))
