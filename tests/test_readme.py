@@ -302,12 +302,9 @@ def printed_tolerance(text: str) -> float:
 
 
 def test_design_excerpt_gain_margin_and_effort_are_the_committed_gains():
-    """The excerpt's x–y gains, gain margin and peak effort, from the committed models/SY250/gains.yaml and the
-    hover plants (the design search itself is in the slow run of the excerpt's command).
-
-    Rise and settling time are left to that run: they depend on the numerical path through python-control
-    (equal loops built in another order move the settling time by tens of ms), not only on the gains.
-    """
+    """The excerpt's x–y gains and every metric it prints, from the committed models/SY250/gains.yaml and the
+    hover plants (the design search itself is in the slow run of the excerpt's command). The loops are
+    well-conditioned state spaces, so rise and settling depend on the gains, not on round-off."""
     from racemj.analysis.design import closed_loops, gains_text, loop_metrics
     from racemj.analysis.linearize import loop_plants
     from racemj.analysis.requirements import load_requirements
@@ -326,5 +323,5 @@ def test_design_excerpt_gain_margin_and_effort_are_the_committed_gains():
     _, att = closed_loops(g.att_pitch, plants.attitude_plant(rate))
     L, T, U = closed_loops(g.pos_x, plants.position_plant(att), effort=True)
     m = loop_metrics(L, T, 3.0, U=U, step=load_requirements().of("pos_x").design_step)
-    for key in ("gain_margin_db", "peak_effort"):
+    for key in ("rise_time_s", "settling_time_s", "gain_margin_db", "peak_effort"):
         assert math.isclose(m[key], float(rows[key]), abs_tol=printed_tolerance(rows[key])), (key, m[key], rows[key])

@@ -1,8 +1,8 @@
 """Fast per-airframe gains: the reference design scaled to the airframe, checked on its own plants.
 
 The full design (:func:`racemj.analysis.design.design_airframe`) searches ~1000 loop candidates and takes
-~7 s per airframe; an optimiser that flies thousands of candidates cannot afford it. The loops the design
-builds have a fixed shape (see that module): a rate loop ``Kp = I ω_c``, ``Kd = Kp·r·τ``, ``Ki = Kp ω_c / k``
+2–6 s per airframe (2-core machine, one BLAS thread); an optimiser that flies thousands of candidates cannot
+afford it. The loops the design builds have a fixed shape (see that module): a rate loop ``Kp = I ω_c``, ``Kd = Kp·r·τ``, ``Ki = Kp ω_c / k``
 (I the axis inertia, τ the motor lag, ω_c the crossover), an attitude P loop, position/altitude PID loops
 set by ``(ω_n, ζ)`` on plants in m/s² (mass cancels). So the reference airframe's designed gains
 (SY250, ``models/SY250/gains.yaml``) carry over to another airframe by
