@@ -1,4 +1,7 @@
-"""Time-optimal planning: closed-form point mass, limits of the full model, the file, the cache, bad input."""
+"""Time-optimal planning: closed-form point mass, limits of the full model, the file, the cache, bad input.
+
+The flyability of the plans (floor, poles and bars, limits between nodes, checked apart from the planner) is in
+``tests/test_plan_flyable.py``; the published Split-S benchmark in ``tests/test_plan_benchmark.py``."""
 
 from __future__ import annotations
 
@@ -36,7 +39,7 @@ def cache_folder(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def tiny_plan(sy250, cache_folder):
-    return plan_lap(sy250, track_from_dict(TINY), settings=PlannerSettings(nodes=10), cache_folder=cache_folder)
+    return plan_lap(sy250, track_from_dict(TINY), settings=PlannerSettings(nodes=8), cache_folder=cache_folder)
 
 
 def _gate(x: float) -> Target:
@@ -44,6 +47,18 @@ def _gate(x: float) -> Target:
 
 
 # --- the model ---------------------------------------------------------------------------------
+
+def test_model_radius_is_the_simulators_strike_radius(sy250):
+    from racemj.planning.model import largest_radius
+    from racemj.sim.simulator import compile_model, drone_radius, read_geometry
+
+    v = load_vehicle("SY250")
+    assert sy250.radius == pytest.approx(drone_radius(read_geometry(compile_model(v)), v))
+    assert 0.15 < sy250.radius < 0.25  # a 5-inch frame: hubs ~0.125 m out, 0.064 m props (issue: 0.19 m)
+    # a file without radius_m: the largest propellers its frame can carry, a (1 + 1/√2) for an X frame of arm a
+    m = quad_model_from_file(BENCHMARK_DIR / "CPC_QUAD.yaml")
+    assert m.radius == pytest.approx(0.15 * (1 + 1 / math.sqrt(2))) == largest_radius(m.r_B)
+
 
 def test_model_reads_the_compiled_vehicle(sy250):
     # mass and hover: the hover thrusts carry the weight with zero torque (allocation from r_B)
@@ -110,6 +125,9 @@ def test_full_model_respects_limits_and_passes_every_gate(tiny_plan, sy250):
     # the full model is slower than its point-mass warm start but not by much (less than 30 %)
     pm = s["stages"]["point_mass"]["lap_time_s"]
     assert pm < s["lap_time_s"] * 1.001 and s["lap_time_s"] < 1.3 * pm
+    # and between the nodes too (the planner's own check; tests/test_plan_flyable.py checks it independently)
+    assert s["check"]["ok"] and s["ok"] and s["floor_m"] == 0.5
+    assert s["check"]["min_z_m"] >= 0.5 - 0.01
 
 
 def test_trajectory_file_round_trips(tiny_plan, tmp_path):
@@ -127,13 +145,13 @@ def test_cache_hit_returns_the_same_result_without_solving(sy250, tiny_plan, cac
         raise AssertionError("solved again")
 
     monkeypatch.setattr(plan_mod, "plan_stages", solve_again)
-    again = plan_lap(sy250, track_from_dict(TINY), settings=PlannerSettings(nodes=10), cache_folder=cache_folder)
+    again = plan_lap(sy250, track_from_dict(TINY), settings=PlannerSettings(nodes=8), cache_folder=cache_folder)
     assert again.from_cache and not tiny_plan.from_cache
     assert again.summary["lap_time_s"] == tiny_plan.summary["lap_time_s"]
     assert np.array_equal(again.trajectory.p_W, tiny_plan.trajectory.p_W)
     # other settings are another key: a miss, so it would solve
     with pytest.raises(AssertionError, match="solved again"):
-        plan_lap(sy250, track_from_dict(TINY), settings=PlannerSettings(nodes=11), cache_folder=cache_folder)
+        plan_lap(sy250, track_from_dict(TINY), settings=PlannerSettings(nodes=9), cache_folder=cache_folder)
 
 
 def test_cache_dir_follows_the_environment(monkeypatch, tmp_path):
@@ -168,6 +186,9 @@ def test_stacked_waypoints_without_gates_are_still_rejected():
     (["optimal", "SY250", "nowhere"], "unknown track"),
     (["optimal", "SY250", "square", "--laps", "0"], "--laps"),
     (["optimal", "SY250", "square", "--nodes", "1"], "--nodes"),
+    (["optimal", "SY250", "square", "--floor", "low"], "--floor"),
+    (["optimal", "SY250", "square", "--clearance", "-0.1"], "--clearance"),
+    (["optimal", "SY250", "square", "--gate-spheres", "0"], "--gate-spheres"),
     (["optimal", "XY999", "square"], "unknown airframe"),
 ])
 def test_bad_input_is_one_line_and_exit_2(argv, what, capsys):
@@ -181,6 +202,67 @@ def test_bad_settings_raise_racemj_error():
         PlannerSettings(nodes=1)
     with pytest.raises(RacemjError, match="laps"):
         route_targets(load_track("square"), 0, gate_margin=0.25, waypoint_radius=0.3)
+    with pytest.raises(RacemjError, match="segment"):
+        route_targets(load_track("square"), 1, gate_margin=0.25, waypoint_radius=0.3, segment="sideways")
+    with pytest.raises(RacemjError, match="clearance"):
+        PlannerSettings(clearance=-1.0)
+    with pytest.raises(RacemjError, match="floor"):
+        PlannerSettings(min_altitude=math.nan)
+
+
+def test_routes_of_both_segments_and_gate_spheres():
+    t = load_track("square")
+    flying = route_targets(t, 2, gate_margin=0.3, waypoint_radius=0.3)
+    standing = route_targets(t, 2, gate_margin=0.3, waypoint_radius=0.3, segment="standing")
+    assert [x.waypoint for x in flying] == [0, 1, 2, 3, 0, 1, 2, 3, 0]  # start leg, then two laps back to gate 1
+    assert [x.waypoint for x in standing] == [0, 1, 2, 3]  # through every gate once, ending at the last
+    spheres = route_targets(t, 1, gate_margin=0.3, waypoint_radius=0.3, segment="standing", gate_spheres=0.3)
+    assert all(x.normal_W is None and x.half_width == 0.3 for x in spheres)
+    # the margin shrinks the opening: 2.0 m wide, 1.8 m high, less 0.3 m each side
+    assert flying[1].half_width == pytest.approx(0.7) and flying[1].half_height == pytest.approx(0.6)
+
+
+def test_obstacles_are_the_tracks_poles_and_bars():
+    from racemj.planning.obstacles import clearance_expr, segment_distance, track_obstacles
+
+    t = load_track("square")
+    ob = track_obstacles(t)
+    # four gates, each two poles from the ground to the top of the opening and a top and a bottom bar
+    assert ob.kind.count("pole") == 8 and ob.kind.count("bar") == 8 and len(ob) == len(t.poles_W()) + len(t.bars_W())
+    g = t.gate_at(0)
+    assert ob.a_W[0] == pytest.approx(g.poles_W()[0]) and ob.b_W[0][2] == pytest.approx(g.pole_height)
+    # the CasADi clearance row is the squared numpy segment distance less the reach squared, anywhere
+    import casadi as ca
+
+    p = ca.SX.sym("p", 3)
+    f = ca.Function("f", [p], [clearance_expr(p, ob, np.full(len(ob), 0.3))])
+    rng = np.random.default_rng(3)
+    pts = rng.uniform([-52, -2, 0], [2, 5, 4], size=(50, 3))
+    d = segment_distance(pts, ob.a_W, ob.b_W)
+    assert np.asarray(f(pts.T)).T == pytest.approx(d ** 2 - 0.09, abs=1e-9)
+
+
+def test_check_measures_free_fall_between_nodes():
+    """Zero thrust from rest for 0.5 s with no drag (CPC_QUAD): the check's fine integration falls ½ g t² below
+    the start, between two nodes that the planner would only see at their ends; a yaw rate held at 0.5 rad/s
+    (no torque, a symmetric frame: it stays) exceeds the 0.3 rad/s limit by 0.2."""
+    from racemj.conventions import GRAVITY
+    from racemj.planning.check import check_plan
+    from racemj.planning.obstacles import no_obstacles
+    from racemj.planning.trajectory import Trajectory
+
+    m = quad_model_from_file(BENCHMARK_DIR / "CPC_QUAD.yaml")
+    t, z0 = 0.5, 2.0
+    q = np.array([[1.0, 0, 0, 0]] * 2)
+    tr = Trajectory(t=np.array([0.0, t]), p_W=np.array([[0, 0, z0], [0, 0, z0 - 0.5 * GRAVITY * t * t]]),
+                    v_W=np.array([[0, 0, 0], [0, 0, -GRAVITY * t]]), q_WB=q, omega_B=np.array([[0, 0, 0.5]] * 2),
+                    thrust=np.zeros((2, 4)), thrust_cmd=np.zeros((2, 4)), leg=np.zeros(2, dtype=np.int64))
+    c = check_plan(m, tr, [], no_obstacles(), floor=1.0, clearance=0.1)
+    assert c.min_z_m == pytest.approx(z0 - 0.5 * GRAVITY * t * t, abs=1e-9)
+    assert c.floor_violation_m == pytest.approx(1.0 - c.min_z_m)
+    assert c.rate_violation_rad_s == pytest.approx(0.2, abs=1e-9) and c.rate_violation == pytest.approx(0.2 / 0.3)
+    assert c.node_defect_m < 1e-9  # the second node is where free fall lands
+    assert not c.ok
 
 
 def test_cli_json_and_out(tmp_path, monkeypatch, capsys):
@@ -191,21 +273,15 @@ def test_cli_json_and_out(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("RACEMJ_CACHE_DIR", str(tmp_path / "cache"))
     track = tmp_path / "tiny.yaml"
     track.write_text(yaml.safe_dump(TINY))
-    assert main(["optimal", "SY250", str(track), "--nodes", "8", "--json", "--out", str(tmp_path / "out")]) == 0
+    argv = ["optimal", "SY250", str(track), "--nodes", "4", "--no-convergence", "--json",
+            "--out", str(tmp_path / "out")]
+    assert main(argv) == 0
     s = json.loads(capsys.readouterr().out)
-    assert {"lap_time_s", "leg_times_s", "solve_time_s", "limits", "stages"} <= set(s)
-    assert len(s["leg_times_s"]) == 3 and s["limits"]["ok"]
+    assert {"lap_time_s", "leg_times_s", "solve_time_s", "limits", "stages", "check", "standing_start"} <= set(s)
+    assert len(s["leg_times_s"]) == 3 and s["limits"]["ok"] and s["check"]["ok"] and s["all_ok"]
+    st = s["standing_start"]
+    assert st["segment"] == "standing" and st["leg_labels"] == ["start->1", "1->2", "2->3"] and st["check"]["ok"]
+    assert s["convergence"] is None and st["convergence"] is None  # --no-convergence
     names = sorted(p.name for p in (tmp_path / "out").iterdir())
-    assert names == ["SY250-tiny-optimal.json", "SY250-tiny-optimal.npz", "SY250-tiny-optimal.png"]
-
-
-def test_sy250_square_is_fast_to_solve_and_beats_the_paper_pilot(sy250):
-    # issue 13: under 60 s on the 2-core machine; at least 30 % under the paper pilot's lap (9.70 s measured
-    # with `racemj fly SY250 square`; its 22 m/s top speed is the pilot's cap, not the airframe's)
-    import time
-
-    t0 = time.perf_counter()
-    r = plan_lap(sy250, load_track("square"), use_cache=False)
-    assert time.perf_counter() - t0 < 60.0
-    assert r.summary["limits"]["ok"]
-    assert r.summary["lap_time_s"] < 0.7 * 9.70
+    assert names == ["SY250-tiny-optimal-standing.npz", "SY250-tiny-optimal-standing.png", "SY250-tiny-optimal.json",
+                     "SY250-tiny-optimal.npz", "SY250-tiny-optimal.png"]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -73,10 +74,17 @@ def test_tilt_corrected_attitude_keeps_the_plan_heading_past_90_deg():
 
 def test_planner_settings_keep_the_drone_off_the_poles():
     v = load_vehicle("SY250")
+    from racemj.guidance.tracking import TRACKING_ALLOWANCE
+    from racemj.planning import quad_model_from_vehicle
+    from racemj.planning.obstacles import FLOOR_M
+    from racemj.planning.solve import effective_gate_margin
+
     s = pilot_planner_settings(v, track_from_dict(TINY))
-    assert s.gate_margin > PlannerSettings().gate_margin  # the default 0.25 m lets the plan graze a pole
-    assert s.min_altitude > 0.0
-    assert "min_altitude" not in PlannerSettings().as_dict()  # default plans keep their cache keys
+    m = quad_model_from_vehicle(v)
+    # the plan keeps the drone's radius plus room for tracking error from every pole and bar, and the floor
+    assert s.obstacles and s.clearance == TRACKING_ALLOWANCE > PlannerSettings().clearance
+    assert effective_gate_margin(m, s) == pytest.approx(m.radius + TRACKING_ALLOWANCE) and m.radius > 0.15
+    assert s.min_altitude == FLOOR_M == 0.5
 
 
 @pytest.fixture(scope="module")
@@ -84,7 +92,7 @@ def tiny_optimal(tmp_path_factory):
     v = load_vehicle("SY250")
     track = track_from_dict(TINY)
     g = gains_for(v)
-    settings = PlannerSettings(nodes=10, gate_margin=pilot_planner_settings(v, track).gate_margin, min_altitude=0.5)
+    settings = replace(pilot_planner_settings(v, track), nodes=10)
     pilot = optimal_pilot(v, g, track, settings=settings, cache_folder=tmp_path_factory.mktemp("plan"))
     return v, track, pilot, fly(v, track, pilot=pilot).result
 

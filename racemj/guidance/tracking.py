@@ -2,9 +2,8 @@
 
 The plan (:func:`racemj.planning.plan.plan_lap`, cached) is made for the flown airframe with its
 thrust limit cut to :data:`THRUST_MARGIN` (the flown vehicle sags, and its drag and inflow differ a
-little from the planner's), a gate margin that keeps the drone's radius, the pole's and
-:data:`TRACKING_ALLOWANCE` from every edge of an opening, and no node below :data:`MIN_PLAN_ALTITUDE`
-(:func:`pilot_planner_settings`); then it is sampled densely (:func:`dense_reference`: the planner's own
+little from the planner's), keeping the drone's radius plus :data:`TRACKING_ALLOWANCE` from every pole and bar and
+the path above the planner's floor, between nodes as well as at them (:func:`pilot_planner_settings`); then it is sampled densely (:func:`dense_reference`: the planner's own
 dynamics integrated between its nodes with the held commands) into a float matrix, columns ``REF_*``.
 
 At each attitude tick (500 Hz: the plan turns at up to 670 °/s) the compiled tracker (:func:`track_reference`)
@@ -62,10 +61,9 @@ TRACKING_BANDWIDTH_RATIO = 3.0
 """Attitude-loop bandwidth over the tracker's position bandwidth, – (the nested-loop separation of spec §4)."""
 TRACKING_DAMPING = 0.9
 """Damping ratio of the tracker's position-error dynamics, –."""
-MIN_PLAN_ALTITUDE = 0.5
-"""Lowest height the optimal pilot's plan may fly at its nodes, m (the frame's floor contact ends a run)."""
 TRACKING_ALLOWANCE = 0.2
-"""Tracking error the plan's gate margin leaves room for beyond the drone's and the pole's radii, m."""
+"""Clearance the optimal pilot's plan keeps beyond the drone's radius from every pole and bar, m: room for the
+tracking error (RMS ~0.05 m, largest ~0.15 m on the tiny test track, tests/test_tracking.py)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -158,16 +156,13 @@ def margin_model(model, margin: float = THRUST_MARGIN):
 
 
 def pilot_planner_settings(vehicle, track):
-    """Planner settings of the optimal pilot: the gate margin keeps the drone's radius, the largest pole radius and
-    :data:`TRACKING_ALLOWANCE` from each edge of an opening (the default 0.25 m lets the plan graze a pole), and the
-    path stays above :data:`MIN_PLAN_ALTITUDE`."""
+    """Planner settings of the optimal pilot: the planner's own (its floor, thrust and rate limits between nodes,
+    the drone's radius kept from every pole and bar, the openings shrunk by the same) with
+    :data:`TRACKING_ALLOWANCE` as the clearance beyond the radius (the planner's default is for a plan, not for a
+    pilot that must follow it)."""
     from ..planning.solve import PlannerSettings
-    from ..sim.models import compile_model
-    from ..sim.simulator import drone_radius, read_geometry
 
-    pole = max((g.pole_radius for g in track.gates), default=0.0)
-    r = drone_radius(read_geometry(compile_model(vehicle)), vehicle)
-    return PlannerSettings(gate_margin=round(r + pole + TRACKING_ALLOWANCE, 3), min_altitude=MIN_PLAN_ALTITUDE)
+    return PlannerSettings(clearance=TRACKING_ALLOWANCE)
 
 
 def optimal_pilot(vehicle, gains, track, *, margin: float = THRUST_MARGIN, settings=None,

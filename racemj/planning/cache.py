@@ -1,4 +1,4 @@
-"""Planned runs cached by content: the airframe model, the track, the laps and the solver settings.
+"""Planned runs cached by content: the airframe model, the track, the laps, the segment and the solver settings.
 
 The folder is ``$RACEMJ_CACHE_DIR`` if set, else ``$XDG_CACHE_HOME/racemj/planning``, else
 ``~/.cache/racemj/planning`` — never inside the package. An entry is ``<key>.npz`` (the
@@ -15,8 +15,9 @@ from pathlib import Path
 
 from .trajectory import Trajectory, read_trajectory, write_summary, write_trajectory
 
-CACHE_VERSION = 1
-"""Bump when the formulation changes, so old entries are not reused."""
+CACHE_VERSION = 2
+"""Bump when the formulation changes, so old entries are not reused (2: floor, pole and bar clearance,
+limits between nodes, the independent check in the summary)."""
 
 
 def cache_dir() -> Path:
@@ -31,13 +32,14 @@ def track_data(track) -> dict:
     """What of a track the planner uses, JSON-ready (the cache key's track part)."""
     return {"waypoints_W": track.waypoints_W.tolist(), "start_W": track.start_position_W.tolist(),
             "start_yaw": float(track.start_yaw),
-            "gates": [[g.waypoint, g.center_W.tolist(), g.yaw, g.width, g.height] for g in track.gates]}
+            "gates": [[g.waypoint, g.center_W.tolist(), g.yaw, g.width, g.height, g.pole_radius, g.pole_height]
+                      for g in track.gates]}
 
 
-def cache_key(model, track, laps: int, settings) -> str:
-    """SHA-256 of the model's physical fields, the track's geometry, the laps and the settings."""
+def cache_key(model, track, laps: int, settings, segment: str = "flying") -> str:
+    """SHA-256 of the model's physical fields, the track's geometry, the laps, the segment and the settings."""
     blob = json.dumps({"version": CACHE_VERSION, "model": model.content_hash(), "track": track_data(track),
-                       "laps": int(laps), "settings": settings.as_dict()}, sort_keys=True)
+                       "laps": int(laps), "segment": segment, "settings": settings.as_dict()}, sort_keys=True)
     return hashlib.sha256(blob.encode()).hexdigest()
 
 

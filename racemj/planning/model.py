@@ -48,6 +48,8 @@ class QuadModel:
         rho: air density, kg/m³.
         rate_max_B: body-rate limits |ω_x|, |ω_y|, |ω_z|, rad/s, shape (3,).
         v_supply: pack voltage the thrust limit was computed at, V (NaN when given directly).
+        radius: the drone's radius for pole and bar strikes, m: a sphere about the centre of mass that holds the
+            frame and its propeller discs (:func:`racemj.sim.simulator.drone_radius` for a simulated airframe).
         thrust_max_poly: the full-throttle thrust falling with axial airspeed, coefficients
             ``(c0, c1, c2)`` of ``T_max(V_a) = c0 + c1 V_a + c2 V_a²`` (N, N·s/m, N·s²/m²), with
             ``V_a = v_B,z`` the airspeed along the rotor axis (positive when the air enters from
@@ -68,6 +70,7 @@ class QuadModel:
     rho: float = AIR_DENSITY
     rate_max_B: np.ndarray = None  # type: ignore[assignment]
     v_supply: float = math.nan
+    radius: float = 0.0
     thrust_max_poly: tuple[float, ...] = ()
     source: str = ""
 
@@ -89,6 +92,8 @@ class QuadModel:
             v = float(getattr(self, name))
             if not (math.isfinite(v) and v > 0):
                 raise config_error(self.source or None, name, v, "a finite number > 0")
+        if not (math.isfinite(self.radius) and self.radius >= 0.0):
+            raise config_error(self.source or None, "radius", self.radius, "a finite number >= 0 m")
         if not (0.0 <= self.thrust_min < self.thrust_max):
             raise config_error(self.source or None, "thrust_min", self.thrust_min, "0 <= thrust_min < thrust_max")
         if np.any(self.rate_max_B <= 0):
@@ -190,7 +195,7 @@ def quad_model_from_vehicle(vehicle, *, soc: float = PLANNING_SOC,
             :data:`BETAFLIGHT_MAX_RATE`).
     """
     from ..physics.steady import rotor_time_constant, steady_rotor
-    from ..sim.simulator import compile_model, read_geometry
+    from ..sim.simulator import compile_model, drone_radius, read_geometry
 
     geo = read_geometry(compile_model(vehicle))
     prop = vehicle.propulsion
@@ -204,7 +209,7 @@ def quad_model_from_vehicle(vehicle, *, soc: float = PLANNING_SOC,
         name=vehicle.name, mass=geo.mass, inertia_B=geo.inertia_B, r_B=geo.rotor_B - geo.com_B, spin=geo.spin,
         k_q_over_k_t=prop.propeller.k_q / prop.propeller.k_t, thrust_min=t_min, thrust_max=t_max, rotor_tau=tau,
         cda_B=prop.drag.as_array(), rho=AIR_DENSITY, rate_max_B=np.asarray(rate_max_B, dtype=float), v_supply=v,
-        thrust_max_poly=fit_thrust_inflow(float(full.omega), prop),
+        radius=drone_radius(geo, vehicle), thrust_max_poly=fit_thrust_inflow(float(full.omega), prop),
         source=f"{vehicle.source or vehicle.name}: MuJoCo geometry, steady motor at {v:.2f} V (SoC {soc:.0%}, sagged)")
 
 
@@ -214,14 +219,19 @@ def quad_model_from_file(path: str | Path) -> QuadModel:
     Keys (SI unless the key says otherwise): ``name``, ``mass_kg``, ``arm_length_m`` (X layout,
     motors at ±45°/±135°, Betaflight order and props-in spins) or ``rotor_positions_m`` (4×3),
     ``inertia_diag_kg_m2`` (3), ``thrust_to_weight`` or ``thrust_max_n``, ``thrust_min_n``,
-    ``k_q_over_k_t_m``, ``rotor_tau_s``, ``cda_m2`` (3), ``rate_max_rad_s`` (3), ``source``.
+    ``k_q_over_k_t_m``, ``rotor_tau_s``, ``cda_m2`` (3), ``rate_max_rad_s`` (3), ``radius_m``, ``source``.
+
+    Without ``radius_m`` the radius is the largest a quadrotor of that frame can have
+    (:func:`largest_radius`): a file that gives no propeller size is kept clear of poles as if its propellers
+    were as large as the frame allows.
     """
     from ..yamlio import check_keys, load_yaml, number, vector
 
     path = Path(path)
     data = load_yaml(path)
     keys = ("name", "mass_kg", "arm_length_m", "rotor_positions_m", "inertia_diag_kg_m2", "thrust_to_weight",
-            "thrust_max_n", "thrust_min_n", "k_q_over_k_t_m", "rotor_tau_s", "cda_m2", "rate_max_rad_s", "source")
+            "thrust_max_n", "thrust_min_n", "k_q_over_k_t_m", "rotor_tau_s", "cda_m2", "rate_max_rad_s", "radius_m",
+            "source")
     if not isinstance(data, dict):
         raise config_error(path, "(top level)", data, "a mapping of keys")
     check_keys(data, keys, path)
@@ -244,7 +254,21 @@ def quad_model_from_file(path: str | Path) -> QuadModel:
         thrust_max=t_max, rotor_tau=number(data.get("rotor_tau_s"), path, "rotor_tau_s", positive=True),
         cda_B=np.array(vector(data.get("cda_m2", [0.0, 0.0, 0.0]), 3, path, "cda_m2")),
         rate_max_B=np.array(vector(data.get("rate_max_rad_s"), 3, path, "rate_max_rad_s")),
+        radius=(number(data["radius_m"], path, "radius_m", lo=0.0) if "radius_m" in data else largest_radius(r_B)),
         source=str(data.get("source", path)))
+
+
+def largest_radius(r_B: np.ndarray) -> float:
+    """Radius of a quadrotor whose propellers are as large as its frame allows, m: the farthest rotor hub from
+    the centre of mass (top view) plus half the shortest top-view distance between two hubs (larger discs would
+    overlap). For an X frame with hubs at ``a`` from the centre that is ``a (1 + 1/√2)``.
+
+    Args:
+        r_B: rotor positions about the centre of mass, m, shape (4, 3).
+    """
+    xy = np.asarray(r_B, dtype=float)[:, :2]
+    gaps = [np.linalg.norm(xy[i] - xy[j]) for i in range(len(xy)) for j in range(i + 1, len(xy))]
+    return float(np.max(np.linalg.norm(xy, axis=1)) + 0.5 * min(gaps))
 
 
 BENCHMARK_DIR = Path(__file__).resolve().parent.parent / "airframe" / "benchmark"

@@ -1,13 +1,19 @@
 """The route a planned run flies: legs from the start pose through every waypoint, lap after lap.
 
-Leg 0 runs from the start pose to waypoint 1 (the start gate); then legs ``k → k+1`` follow for
-every lap, the last of each lap closing back to waypoint 1. With ``laps`` laps and N waypoints
-there are ``1 + laps·N`` legs, and lap ``l`` (0-based) is legs ``1 + l·N … (l+1)·N``: timed, as the
-simulator times a lap, from a pass of waypoint 1 to the next pass of waypoint 1 after all others.
+Two segments (:data:`SEGMENTS`), both from rest at the track's start pose:
+
+- ``"flying"``: leg 0 runs from the start pose to waypoint 1 (the start gate); then legs ``k → k+1``
+  follow for every lap, the last of each lap closing back to waypoint 1. With ``laps`` laps and N
+  waypoints there are ``1 + laps·N`` legs, and lap ``l`` (0-based) is legs ``1 + l·N … (l+1)·N``:
+  timed, as the simulator times a lap, from a pass of waypoint 1 to the next pass of waypoint 1 after
+  all others (with ``laps = 1`` that lap is entered at the speed the start leg builds up).
+- ``"standing"``: the published benchmark's segment (uzh-rpg/rpg_time_optimal): from the start pose
+  through waypoints 1 … N once, ending at the last one; N legs, timed from the standing start.
 
 At the end node of every leg the position must lie in the target's opening: for a gate, in the
 gate's plane, within ``±(width/2 − margin)`` sideways and ``±(height/2 − margin)`` vertically;
-for a waypoint without a gate, within ``waypoint_radius`` of it.
+for a waypoint without a gate, within ``waypoint_radius`` of it; with ``gate_spheres`` (the
+published benchmark's gates), within that radius of every waypoint, gate or not.
 """
 
 from __future__ import annotations
@@ -17,6 +23,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import RacemjError
+
+SEGMENTS = ("flying", "standing")
+"""The routes :func:`route_targets` makes (module docstring)."""
 
 
 @dataclass(frozen=True)
@@ -40,24 +49,34 @@ class Target:
     half_height: float
 
 
-def route_targets(track, laps: int, *, gate_margin: float, waypoint_radius: float) -> list[Target]:
-    """The end targets of the ``1 + laps·N`` legs of ``laps`` laps of ``track``.
+def route_targets(track, laps: int, *, gate_margin: float, waypoint_radius: float, segment: str = "flying",
+                  gate_spheres: float | None = None) -> list[Target]:
+    """The end targets of the legs of ``segment`` (``1 + laps·N`` legs flying, N standing) of ``track``.
 
     Args:
         track: a :class:`racemj.tracks.Track`.
-        laps: laps, ≥ 1.
+        laps: laps, ≥ 1 (the standing segment passes every waypoint once, whatever ``laps``).
         gate_margin: clearance kept from each edge of a gate opening, m.
         waypoint_radius: radius around a gateless waypoint the path must pass within, m.
+        segment: one of :data:`SEGMENTS`.
+        gate_spheres: if given, every target is a sphere of this radius (m) about its waypoint.
 
     Raises:
-        RacemjError: laps < 1, or a margin that closes an opening.
+        RacemjError: laps < 1, an unknown segment, or a margin that closes an opening.
     """
     if isinstance(laps, bool) or not isinstance(laps, (int, np.integer)) or laps < 1:
         raise RacemjError(f"laps = {laps!r}: an integer >= 1")
+    if segment not in SEGMENTS:
+        raise RacemjError(f"segment = {segment!r}: one of {', '.join(SEGMENTS)}")
+    if gate_spheres is not None and not gate_spheres > 0:
+        raise RacemjError(f"gate spheres = {gate_spheres!r}: a radius > 0 m")
     per_wp = []
     for i in range(track.n_waypoints):
         gate = track.gate_at(i)
         c = np.array(track.waypoints_W[i], dtype=float)
+        if gate_spheres is not None:
+            per_wp.append(Target(i, c, None, None, float(gate_spheres), 0.0))
+            continue
         if gate is None:
             per_wp.append(Target(i, c, None, None, waypoint_radius, 0.0))
             continue
@@ -67,6 +86,8 @@ def route_targets(track, laps: int, *, gate_margin: float, waypoint_radius: floa
                               f"waypoint {i + 1}: use a margin below half the opening")
         per_wp.append(Target(i, c, gate.normal_W, gate.left_W, hw, hh))
     n = track.n_waypoints
+    if segment == "standing":
+        return per_wp
     return [per_wp[0]] + [per_wp[(k + 1) % n] for l in range(laps) for k in range(n)]
 
 
