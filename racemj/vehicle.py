@@ -2,26 +2,38 @@
 
 Both come from one YAML file: the airframe keys at the top level and a ``propulsion:`` section.
 The 15 seed airframes live in ``racemj/airframe/seed/``; any other file path works the same way.
+
+Body drag: a file's ``propulsion.drag.cda_m2`` is used as written. Without it the drag areas are
+derived from the frame (:func:`racemj.airframe.aero.derived_drag_areas`: its plates, arms, motors,
+battery and propeller discs, scaled from the calibrated 5-inch SY250), so a 3- or 7-inch frame does not
+inherit the 5-inch areas. None of the 15 seed files carries a drag section: the default SY250 gets
+exactly the calibrated :data:`racemj.physics.params.DEFAULT_DRAG`, the other 14 within 8 % of it
+(their arms' length and angle: SY200 −4 % frontal, −6.5 % planform).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from .airframe.spec import AirframeSpec, airframe_from_dict, seed_airframe_names, seed_airframe_path
 from .errors import RacemjError
-from .physics.params import PropulsionParams, propulsion_from_dict
+from .physics.params import DragParams, PropulsionParams, propulsion_from_dict
 from .yamlio import load_yaml
 
 
 @dataclass(frozen=True)
 class Vehicle:
-    """An airframe and its propulsion, as loaded from one file (``source``)."""
+    """An airframe and its propulsion, as loaded from one file (``source``).
+
+    ``drag_derived``: True when the body-drag areas were derived from the frame (the file gave no
+    ``propulsion.drag.cda_m2``), False when they are the file's.
+    """
 
     airframe: AirframeSpec
     propulsion: PropulsionParams
     source: Path | None = None
+    drag_derived: bool = False
 
     @property
     def name(self) -> str:
@@ -65,8 +77,11 @@ def check_user_name(vehicle: Vehicle, flag: str, *, force: bool = False) -> None
 def vehicle_from_dict(data: dict, source) -> Vehicle:
     """Split a vehicle mapping into its airframe and ``propulsion`` parts and validate both.
 
-    Errors from the domain validators are re-raised with ``source`` (the file) in front.
+    Errors from the domain validators are re-raised with ``source`` (the file) in front. Without
+    ``propulsion.drag.cda_m2`` the drag areas are derived from the airframe (see the module docstring).
     """
+    from .airframe.aero import derived_drag_areas
+
     data = dict(data)
     prop_data = data.pop("propulsion", None) or {}
     try:
@@ -74,14 +89,61 @@ def vehicle_from_dict(data: dict, source) -> Vehicle:
             raise RacemjError(f"propulsion = {prop_data!r}: a mapping of motor/propeller/esc/battery/drag sections")
         propulsion = propulsion_from_dict(prop_data, None)
         airframe = airframe_from_dict(data, None, propulsion.propeller.diameter)
+        drag = prop_data.get("drag")
+        derived = not (isinstance(drag, dict) and "cda_m2" in drag)
+        if derived:
+            propulsion = replace(propulsion, drag=DragParams(derived_drag_areas(airframe)))
     except RacemjError as exc:
         if source is None or str(exc).startswith(str(source)):
             raise
         raise RacemjError(f"{source}: {exc}") from None
-    return Vehicle(airframe=airframe, propulsion=propulsion, source=Path(source) if source else None)
+    return Vehicle(airframe=airframe, propulsion=propulsion, source=Path(source) if source else None,
+                   drag_derived=derived)
 
 
 def load_vehicle(name_or_path: str | Path) -> Vehicle:
     """Load a seed airframe by name (``SY250``) or a user YAML file."""
     path = resolve_airframe(name_or_path)
     return vehicle_from_dict(load_yaml(path), path)
+
+
+MIN_THRUST_TO_WEIGHT = 2.0
+"""Least thrust-to-weight at the sagged full-throttle voltage with which a frame is flown around a track, –.
+
+Hovering takes T/W 1; the pilots climb, brake and turn on top of it (the paper pilot's 6 m/s² turns and
+10 m/s² braking at the tilt limit ask ~1.6 g of thrust), and the cascade needs torque headroom above the
+collective. Issue 20 sets the bar at 2: a frame below it is refused with one line before anything flies."""
+
+
+def sagged_full_throttle_thrust(propulsion: PropulsionParams, soc: float = 1.0) -> float:
+    """Static thrust of the four rotors at full throttle with the pack sagged under their current, N.
+
+    The one steady model (:func:`racemj.physics.steady.full_throttle`, ESC current limit included) at the
+    pack voltage :func:`racemj.physics.steady.sagged_full_throttle_voltage` of state of charge ``soc`` (–; 1 is
+    a full pack, as every run starts). SY250 on its full 4S pack: 38.4 N (the unloaded 16.8 V would give 57 N).
+    """
+    from .physics.steady import max_static_thrust
+    from .physics.steady import sagged_full_throttle_voltage
+
+    return 4.0 * float(max_static_thrust(sagged_full_throttle_voltage(propulsion, soc), propulsion))
+
+
+def check_can_fly(vehicle: Vehicle, what: str = "a track") -> float:
+    """Thrust-to-weight at the sagged full-throttle voltage (full pack); raise if below :data:`MIN_THRUST_TO_WEIGHT`.
+
+    Raises:
+        RacemjError: one line naming the file, the thrust, the weight and the bar.
+    """
+    from .airframe.mass import assembly_mass
+    from .conventions import GRAVITY
+    from .physics.steady import sagged_full_throttle_voltage
+
+    mass = assembly_mass(vehicle.airframe).total.mass
+    thrust = sagged_full_throttle_thrust(vehicle.propulsion)
+    tw = thrust / (mass * GRAVITY)
+    if tw < MIN_THRUST_TO_WEIGHT:
+        volts = sagged_full_throttle_voltage(vehicle.propulsion, 1.0)
+        raise RacemjError(f"{vehicle.source or vehicle.name}: cannot fly {what}: thrust-to-weight {tw:.2f} at the "
+                          f"sagged full-throttle voltage ({thrust:.1f} N at {volts:.1f} V for {mass:.3f} kg) is "
+                          f"below {MIN_THRUST_TO_WEIGHT:g} (more thrust or less mass: propeller, KV, cells, battery)")
+    return tw

@@ -30,6 +30,33 @@ def test_check_env(mode):
     assert obs["gates_pos"].shape == (4, 3) and obs["target_gate"] == 0
 
 
+@pytest.mark.parametrize("airframe", ["SY250", str(DATA / "frames" / "F150_3IN.yaml")])
+def test_collective_bound_is_the_sagged_full_throttle_thrust(airframe):
+    """Issue 20: the collective's upper bound is what the rotors give on the full pack sagged under their
+    current (SY250: ~38 N), not the unloaded pack's ~57 N. Flown at the bound, the pack sags to the voltage the
+    bound was computed at and the rotors never make more (climbing, the inflow takes some away)."""
+    from racemj.physics.steady import max_static_thrust
+    from racemj.planning.model import sagged_full_throttle_voltage
+    from racemj.vehicle import sagged_full_throttle_thrust
+
+    env = gym.make("racemj/Race-v0", airframe=airframe, track="square", action_mode="rates")
+    core = env.unwrapped.core
+    bound = float(env.action_space.high[0])
+    assert bound == pytest.approx(sagged_full_throttle_thrust(core.vehicle.propulsion), rel=1e-6)
+    unloaded = 4 * max_static_thrust(core.v_full, core.vehicle.propulsion)
+    assert bound < 0.95 * unloaded
+    if airframe == "SY250":
+        assert 36.0 < bound < 41.0 and unloaded > 55.0
+    env.reset(seed=0)
+    made = []
+    for _ in range(25):  # 0.25 s at full collective, level: the rotors spin up, the pack sags
+        env.step(np.array([bound, 0.0, 0.0, 0.0], np.float32))
+        made.append(float(np.sum(core.sim.S[0]["thrust"])))
+    v_sag = sagged_full_throttle_voltage(core.vehicle.propulsion, 1.0)
+    assert float(core.sim.S[0]["vbatt"]) == pytest.approx(v_sag, rel=0.01)
+    assert 0.8 * bound < max(made) <= bound * (1 + 1e-6)
+
+
 def _episode(env, seed, steps=150):
     obs, _ = env.reset(seed=seed)
     hover = env.unwrapped.core.hover_action

@@ -13,7 +13,7 @@ import pytest
 from racemj.cli import main
 from racemj.errors import RacemjError
 from racemj.planning import quad_model_from_file, quad_model_from_vehicle
-from racemj.planning.model import BENCHMARK_DIR, sagged_full_throttle_voltage
+from racemj.planning.model import BENCHMARK_DIR, PLANNING_SOC, sagged_full_throttle_voltage
 from racemj.planning.plan import plan_lap
 from racemj.planning.route import Target, route_targets, target_violation
 from racemj.planning.solve import PlannerSettings, solve_point_mass_route
@@ -66,7 +66,7 @@ def test_model_reads_the_compiled_vehicle(sy250):
     assert 0.5 < sy250.mass < 0.7  # SPEC §2: all-up 5-inch class
     # the sagged voltage is a fixed point of V = V_oc − R·4·I(V), and below the 50 % open-circuit voltage
     prop = load_vehicle("SY250").propulsion
-    v = sagged_full_throttle_voltage(prop)
+    v = sagged_full_throttle_voltage(prop, PLANNING_SOC)
     i = steady_rotor(1.0, v, prop).supply_current
     assert v == pytest.approx(4 * 3.84 - prop.battery.internal_resistance * 4 * i, abs=1e-6)
     assert sy250.thrust_max == pytest.approx(steady_rotor(1.0, v, prop).thrust)

@@ -11,9 +11,9 @@ set by ``(ω_n, ζ)`` on plants in m/s² (mass cancels). So the reference airfra
   ``kd ∝ I_axis · τ`` (the derivative zero keeps its place relative to the motor pole ``1/τ``); yaw
   crosses over far above ``1/τ``, where its plant is ``yaw_lead/(I_zz s)``
   (:class:`~racemj.analysis.linearize.LoopPlants`), so its gains also scale by ``yaw_lead_ref/yaw_lead``;
-  roll/pitch output limits = the airframe's torque authority about hover
-  (:func:`racemj.control.allocation.torque_authority`, via the design's ``_with_torque_authority``),
-  integral limit 0.2 × that (as the design);
+  roll/pitch/yaw output limits = the airframe's torque authority about hover
+  (:func:`racemj.control.allocation.torque_authority`, via the design's ``_with_torque_authority``; yaw's
+  at most the reference's), integral limit 0.2 × that (as the design);
 * attitude, position, altitude: unchanged (their plants are the closed inner loops, whose bandwidth the
   scaling keeps, and the altitude plant's motor lag).
 
@@ -115,8 +115,8 @@ def scale_gains(ref_gains: CascadeGains, ref_plants, plants, limited: CascadeGai
     Args:
         ref_gains: the reference airframe's designed gains.  ref_plants, plants: their
             :class:`~racemj.analysis.linearize.LoopPlants` and the airframe's.
-        limited: gains whose roll/pitch rate output and integral limits are the airframe's torque
-            authority (only those limits are taken from it).
+        limited: gains whose rate output and integral limits are the airframe's torque authority (only
+            those limits are taken from it).
         slowdown: cascade bandwidth factor ``s`` (1 keeps the reference bandwidth).
     """
     tau_ratio = plants.tau_motor / ref_plants.tau_motor
@@ -207,7 +207,7 @@ def fast_gains(vehicle, *, sim=None, requirements=None, fallback: bool = True) -
     ref_gains, ref_plants = reference_design()
     if sim is None:
         sim = Simulator(vehicle, gains=ref_gains)
-    limited = _with_torque_authority(sim, ref_gains)
+    limited = _with_torque_authority(sim, ref_gains, yaw=True)
     plants = loop_plants(sim, ref_gains)
     first = min(1.0, ref_plants.tau_motor / plants.tau_motor)
     rungs = [1.0] + ([first] if first < 0.99 else []) + [first * f for f in SLOWDOWNS]

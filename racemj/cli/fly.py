@@ -97,11 +97,12 @@ def load_run_inputs(args):
     from ..control.gains import load_gains
     from ..guidance.select import check_pilot, resolve_pilot
     from ..tracks import load_track
-    from ..vehicle import load_vehicle
+    from ..vehicle import check_can_fly, load_vehicle
 
     check_pilot(args.pilot)  # a bad name is reported before anything is loaded
     vehicle = load_vehicle(args.airframe)
     track = load_track(args.track)
+    check_can_fly(vehicle, f"track {track.name}")  # before any design or planning: one line, exit 2
     if args.laps is not None:
         track = track.with_laps(args.laps)
     if args.gains:

@@ -40,7 +40,8 @@ mode           values                                                          s
                (:mod:`racemj.envs.sticks`: actual rates + throttle map)          via the rates profile)
 =============  ==============================================================  ======================
 
-``T_max`` is the full-throttle steady thrust of the four rotors on a full pack (:mod:`racemj.envs.sticks`).
+``T_max`` is the full-throttle steady thrust of the four rotors on a full pack sagged under their current
+(:func:`racemj.vehicle.sagged_full_throttle_thrust`; SY250: 38.4 N, where the unloaded 16.8 V would give 57 N).
 
 Reward (per step, :class:`RewardWeights`; defaults in brackets)
     ``gate`` [+10] per gate passed through its opening, in order;
@@ -105,7 +106,7 @@ class RaceCore:
         from ..errors import config_error
         from ..sim.simulator import Simulator
         from ..tracks import load_track
-        from ..vehicle import load_vehicle
+        from ..vehicle import load_vehicle, sagged_full_throttle_thrust
 
         if action_mode not in ACTION_MODES:
             raise config_error("racemj/Race-v0", "action_mode", action_mode, ", ".join(ACTION_MODES))
@@ -134,7 +135,9 @@ class RaceCore:
         self.goal = self.track.laps * self.n_gates
         self.sticks = StickCommander(self.sim, self.profile, "acro")
         self.v_full = self.vehicle.propulsion.battery.cells * float(np.max(self.sim.volt_tab))
-        self.t_max = ThrottleMap(self.sim, self.profile).collective(1.0, self.v_full)
+        # the collective bound: what the four rotors give at full throttle on the full pack *sagged* under their
+        # current (SY250: 38.4 N), not the unloaded pack's 16.8 V (57 N, a bound the frame never reaches)
+        self.t_max = sagged_full_throttle_thrust(self.vehicle.propulsion, soc=1.0)
         self._build_spaces()
         self._mode = {"rates": Mode.RATE, "attitude": Mode.ATTITUDE, "sticks": Mode.RATE}[action_mode]
         self.steps = 0

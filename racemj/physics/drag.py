@@ -1,10 +1,32 @@
-"""Quadratic body drag with per-axis body-frame drag areas."""
+"""Quadratic body drag with per-axis body-frame drag areas, and the drag coefficients of simple shapes.
+
+The drag coefficients below weight each part's projected area when a frame's drag areas are derived
+from its geometry (:func:`racemj.airframe.aero.derived_drag_areas`). All are from S. F. Hoerner,
+*Fluid-Dynamic Drag* (1965), chapter 3 ("Pressure drag"), for Reynolds numbers of 10⁴–10⁵ (a 20 mm
+part at 5–40 m/s): subcritical, so the coefficients of bluff shapes do not depend on speed.
+"""
 
 from __future__ import annotations
 
 import math
 
 from ..jit import hot
+
+CD_FLAT_PLATE = 1.17
+"""Square flat plate normal to the flow (Hoerner 1965, p. 3-16: 1.17 for aspect ratio 1); used for the
+plates and arms seen from above and for a propeller disc seen edge-on, –."""
+
+CD_BLOCK = 1.05
+"""Cube or flat-faced block face-on (Hoerner 1965, p. 3-16: 1.05); used for boxes (battery, the body between
+the plates, components) and for the edges of plates and arms, –."""
+
+CD_CYLINDER_CROSS = 0.63
+"""Short circular cylinder in cross flow, length/diameter ≈ 1 (Hoerner 1965, fig. 3-16 / p. 3-15: 0.63 at
+L/D = 1, rising to 1.2 for an infinite cylinder); used for a motor bell seen from the side, –."""
+
+CD_CYLINDER_AXIAL = 0.91
+"""Flat-faced circular cylinder along its axis, length/diameter ≈ 1 (Hoerner 1965, p. 3-12: 0.91); used for a
+motor seen from above, –."""
 
 
 @hot

@@ -193,6 +193,18 @@ def full_throttle(v_oc: float, params: PropulsionParams = DEFAULT_PROPULSION, mo
     return steady_rotor(1.0, vb, params)
 
 
+def sagged_full_throttle_voltage(propulsion: PropulsionParams, soc: float) -> float:
+    """Pack voltage at full throttle on all four motors at state of charge ``soc`` (–),
+    ``V = V_oc(SoC) − R_int · 4 · I_supply(V)``, V (:func:`full_throttle`, the one steady model, ESC current limit
+    included)."""
+    from .battery import battery_ocv
+
+    b = propulsion.battery
+    v_oc = float(battery_ocv(soc, b.soc_table, b.cell_voltage_table, b.cells))
+    s = full_throttle(v_oc, propulsion)
+    return float(s.motor_voltage / s.duty) if s.duty > 0 else v_oc
+
+
 def hover_throttle(thrust_per_motor, v_batt, params: PropulsionParams = DEFAULT_PROPULSION):
     """Throttle command giving ``thrust_per_motor`` (N, scalar or array) statically at ``v_batt`` (V)."""
     m, p, e = params.motor, params.propeller, params.esc

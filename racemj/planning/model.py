@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..physics.steady import sagged_full_throttle_voltage  # noqa: F401  (re-exported: the planner's voltage)
 from ..conventions import AIR_DENSITY, GRAVITY
 from ..errors import RacemjError, config_error
 
@@ -140,18 +141,6 @@ class QuadModel:
         d = self.as_dict()
         d.pop("source")
         return hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()
-
-
-def sagged_full_throttle_voltage(propulsion, soc: float = PLANNING_SOC) -> float:
-    """Pack voltage at full throttle on all four motors, ``V = V_oc(SoC) − R_int · 4 · I_supply(V)``, V
-    (:func:`racemj.physics.steady.full_throttle`, the one steady model, ESC current limit included)."""
-    from ..physics.battery import battery_ocv
-    from ..physics.steady import full_throttle
-
-    b = propulsion.battery
-    v_oc = float(battery_ocv(soc, b.soc_table, b.cell_voltage_table, b.cells))
-    s = full_throttle(v_oc, propulsion)
-    return float(s.motor_voltage / s.duty) if s.duty > 0 else v_oc
 
 
 INFLOW_FIT_RANGE = (-10.0, 40.0)
