@@ -10,6 +10,8 @@ Only layouts (the indices of a gains or state row, a record's field names) and d
   saturating mixer (:mod:`racemj.control.allocation`).
 * :func:`euler_zyx`, :func:`body_rates_from_euler_rates`, :func:`attitude_rates_reference`,
   :func:`tilt_reference` — the attitude loop and the acceleration → attitude map (:mod:`racemj.control.attitude`).
+* :func:`quaternion_attitude_reference` — the velocity and pilot modes' tilt-first quaternion attitude loop
+  (``attitude_law`` 1, :func:`racemj.control.cascade.quaternion_attitude_tick`).
 * :func:`waypoint_pilot_reference` — one tick of the waypoint pilot with every option the limit pilot uses
   (:mod:`racemj.guidance.pilot`, :mod:`racemj.guidance.limit`).
 * :func:`tracker_reference` — one tick of the optimal pilot's trajectory tracker (:mod:`racemj.guidance.tracking`).
@@ -225,6 +227,50 @@ def tilt_reference(a_des: np.ndarray, yaw: float, max_tilt: float) -> tuple[floa
     return -math.asin(float(np.clip(b[1], -1, 1))), math.atan2(b[0], b[2]), n
 
 
+def quaternion_attitude_reference(q, a_des: np.ndarray, yaw: float, max_tilt: float, laws: list[PIDLaw],
+                                  states: np.ndarray, dt: float, fz_min: float = MIN_VERTICAL_ACCEL
+                                  ) -> tuple[np.ndarray, np.ndarray, float, float]:
+    """The quaternion attitude loop of the velocity and pilot modes, from rotation matrices (scipy):
+
+    * ``f`` tilt-limited as :func:`tilt_reference` with ``f_z`` floored at ``fz_min`` (the cascade passes its
+      documented ``QUATERNION_MIN_VERTICAL_ACCEL``), ``z_des = f/|f|``;
+    * ``R_des = Rot(e_z × z_des, ∠(e_z, z_des)) · Rz(yaw)``: the level attitude at ``yaw`` turned by the smallest
+      rotation onto ``z_des``;
+    * error ``R_e = R_WBᵀ R_des = R_tilt R_yaw``: ``R_tilt`` the smallest rotation carrying ``e_z`` onto ``R_e e_z``,
+      its rotation vector's x, y the tilt error; ``R_yaw = R_tiltᵀ R_e`` (a rotation about z), its angle the yaw error;
+    * each error through its PID (setpoint 0, measurement ``−e``) to the body rate of that axis.
+
+    Returns ``(rates (3,), q_des [w, x, y, z] with w ≥ 0, |f|, tilt error)``; ``states`` advance in place.
+    """
+    f = np.array([a_des[0], a_des[1], max(a_des[2] + GRAVITY, fz_min)])
+    h, h_max = math.hypot(f[0], f[1]), f[2] * math.tan(max_tilt)
+    if h > h_max:
+        f[:2] *= h_max / h
+    n = float(np.linalg.norm(f))
+    z_des = f / n
+
+    def smallest(a, b):  # rotation carrying unit a onto unit b about a × b
+        axis = np.cross(a, b)
+        s = float(np.linalg.norm(axis))
+        angle = math.atan2(s, float(a @ b))
+        return Rotation.from_rotvec(axis / s * angle) if s > 1e-15 else Rotation.identity()
+
+    ez = np.array([0.0, 0.0, 1.0])
+    r_des = smallest(ez, z_des) * Rotation.from_euler("z", yaw)
+    w, x, y, z = q / np.linalg.norm(q)
+    r = Rotation.from_quat([x, y, z, w])
+    r_e = r.inv() * r_des
+    r_tilt = smallest(ez, r_e.apply(ez))
+    tilt_vec = r_tilt.as_rotvec()
+    yaw_err = r_tilt.inv() * r_e
+    m = yaw_err.as_matrix()
+    e = [float(tilt_vec[0]), float(tilt_vec[1]), math.atan2(m[1, 0], m[0, 0])]
+    rates = np.array([laws[i].step(states[i], 0.0, -e[i], dt) for i in range(3)])
+    qd = r_des.as_quat()  # [x, y, z, w]
+    qd = np.array([qd[3], qd[0], qd[1], qd[2]])
+    return rates, qd * (1.0 if qd[0] >= 0 else -1.0), n, float(np.linalg.norm(tilt_vec))
+
+
 # ------------------------------------------------------------------------------------------------ waypoint pilot
 @dataclass(frozen=True)
 class PilotTick:
@@ -270,6 +316,11 @@ def waypoint_pilot_reference(p_W, p_prev_W, target: int, targets, gates, cols: d
     6. altitude: from the previous target's to the target's over the first ``Z_LEAD`` of the leg, on a climb no
        faster than ``√(2 climb_decel (z_t − z_ref))``.
 
+    The limit pilot's options: with ``thrust_accel0`` > 0 the speed rises at most at ``g tan θ(v)`` too, ``θ(v)``
+    the root of ``η a_T(v sin θ) cos θ = g`` at the speed ``v = |p − p_prev|/dt`` (:func:`limit_envelope_reference`);
+    with ``hold_gain`` > 0, at a stacked gate's hold point the profile is at most ``hold_gain · dist`` and the nose
+    slews to the gate's yaw instead of the point's bearing.
+
     ``memory`` holds the last tick's ``psi``, ``speed`` and ``z_ref``; it is updated.
     """
     n = len(targets)
@@ -290,15 +341,18 @@ def waypoint_pilot_reference(p_W, p_prev_W, target: int, targets, gates, cols: d
     gate = gates[target]
     has_gate = gate[cols["has"]] > 0.5
     off_height = abs(p[2] - targets[target, 2]) > consts["STACK_ALIGN"] * gate[cols["height"]]
+    holding = False
     if stacked[target] > 0.5 and has_gate and off_height:
         aim -= consts["STACK_HOLD_M"] * np.array([math.cos(gate[cols["yaw"]]), math.sin(gate[cols["yaw"]])])
         v_entry = 0.0
         notes.add("stack_hold")
+        holding = prm.get("hold_gain", 0.0) > 0.0
     to_aim = aim - p[:2]
     dist = float(np.linalg.norm(to_aim))
     psi = memory["psi"]
-    if dist > 0.0:
-        err = wrap_to_pi(math.atan2(to_aim[1], to_aim[0]) - psi)
+    nose = gate[cols["yaw"]] if holding else (math.atan2(to_aim[1], to_aim[0]) if dist > 0.0 else None)
+    if nose is not None:
+        err = wrap_to_pi(nose - psi)
         psi = wrap_to_pi(psi + float(np.clip(err, -prm["yaw_rate_limit"] * dt, prm["yaw_rate_limit"] * dt)))
     d = max(dist - prm["switch_radius"] - prm["brake_lead"] * memory["speed"], 0.0)
     a = prm["brake_decel"]
@@ -321,8 +375,19 @@ def waypoint_pilot_reference(p_W, p_prev_W, target: int, targets, gates, cols: d
         notes.add("drag")
     else:
         profile = min(prm["top_speed"], math.sqrt(v_entry**2 + 2.0 * a * d))
-    speed = min(profile, memory["speed"] + prm["accel"] * dt)
-    notes.add("braking" if profile < memory["speed"] + prm["accel"] * dt else "accelerating")
+    if holding:
+        profile = min(profile, prm["hold_gain"] * dist)
+        notes.add("hold_gain")
+    accel = prm["accel"]
+    if prm.get("thrust_accel0", 0.0) > 0.0:
+        sp = float(np.linalg.norm(p[:2] - p0[:2])) / dt
+        _, a_env, _ = limit_envelope_reference(sp, (prm["thrust_accel0"], prm["thrust_accel1"], prm["thrust_accel2"]),
+                                               prm["thrust_margin"], (0.0, 0.0))
+        if a_env < accel:
+            notes.add("envelope")
+        accel = min(accel, a_env)
+    speed = min(profile, memory["speed"] + accel * dt)
+    notes.add("braking" if profile < memory["speed"] + accel * dt else "accelerating")
     v_cmd = speed * to_aim / dist if dist > 0.0 else np.zeros(2)
     z_prev, z_t = targets[prev, 2], targets[target, 2]
     leg = float(np.linalg.norm(aim - targets[prev, :2]))
@@ -380,3 +445,19 @@ def tracker_reference(ref: np.ndarray, cols: dict, tau: float, p_W, v_W, gains: 
                 torque_ff=ff * r * r * col("tau"), q_ref=q / np.linalg.norm(q),
                 f_thrust=a_des + g_ez + ff * r * r * (col("fc") - col("f")), ref_rate=r, track_err=err,
                 ref_time=tau + r * dt, ref_speed=r * float(np.linalg.norm(v_ref)))
+
+
+# ------------------------------------------------------------------------------------------------ limit envelope
+def limit_envelope_reference(speed: float, thrust_accel, margin: float, drag_xz) -> tuple[float, float, float]:
+    """(tilt θ, horizontal acceleration ``g tan θ``, drag per mass ``c_x cos²θ + c_z sin²θ``) of the limit pilot's
+    envelope at horizontal ``speed`` (m/s): the tilt at which ``margin`` η of the full-throttle thrust
+    ``a_T(V_a) = t0 + t1 V_a + t2 V_a²`` (floored at 0) holds the weight with the axial inflow ``V_a = v sin θ``, here
+    the root of ``η a_T(v sin θ) cos θ − g`` by Brent's method (the compiled law bisects); 0 where ``η a_T(0) ≤ g``."""
+    t0, t1, t2 = thrust_accel
+
+    def f(theta):
+        va = speed * math.sin(theta)
+        return margin * max(t0 + t1 * va + t2 * va * va, 0.0) * math.cos(theta) - GRAVITY
+
+    theta = 0.0 if f(0.0) <= 0.0 else brentq(f, 0.0, 0.5 * math.pi, xtol=1e-15, rtol=4 * np.finfo(float).eps)
+    return theta, GRAVITY * math.tan(theta), drag_xz[0] * math.cos(theta) ** 2 + drag_xz[1] * math.sin(theta) ** 2

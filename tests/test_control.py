@@ -608,3 +608,107 @@ def test_reference_paper_gains_file():
     assert ref["position_compensator"]["k"] == [2.0583, 0.45268, 0.79706]
     for table in ("attitude", "rate", "position"):
         assert set(ref[table]) == {"pitch", "roll", "yaw"}
+
+
+# ------------------------------------------------------------------------- quaternion attitude loop (attitude_law 1)
+def _random_quat(rng, max_tilt=math.pi):
+    """A random attitude: a random heading, then a tilt up to ``max_tilt`` about a random horizontal axis."""
+    yaw = rng.uniform(-math.pi, math.pi)
+    axis_angle = rng.uniform(-math.pi, math.pi)
+    axis = np.array([math.cos(axis_angle), math.sin(axis_angle), 0.0])
+    r = Rotation.from_rotvec(axis * rng.uniform(0.0, max_tilt)) * Rotation.from_euler("z", yaw)
+    x, y, z, w = r.as_quat()
+    return np.array([w, x, y, z]) * rng.choice([-1.0, 1.0])
+
+
+def test_quaternion_attitude_loop_equals_the_plain_python_reference():
+    """Thrust direction, desired attitude, tilt-first error and the PIDs to body rates against the rotation-matrix
+    reference, at any present attitude (inverted ones too) and with I and D terms switched on."""
+    from reference_laws import PIDLaw, quaternion_attitude_reference
+
+    from racemj.control.attitude import (QUATERNION_MIN_VERTICAL_ACCEL, heading_tilt_attitude,
+                                         limited_thrust_direction, reduced_attitude_rates)
+
+    rng = np.random.default_rng(23)
+    base = DEFAULT_GAINS.as_array()[ATT_ROLL:ATT_YAW + 1].copy()
+    q_des = np.empty(4)
+    out = np.empty(3)
+    for trial in range(300):
+        gains = base.copy()
+        if trial % 2:  # the law is a PID per body axis: exercise I and D (with clamping) too
+            gains[:, pidmod.KI] = rng.uniform(0.0, 5.0, 3)
+            gains[:, pidmod.KD] = rng.uniform(0.0, 0.3, 3)
+        q = _random_quat(rng, max_tilt=0.99 * math.pi)
+        a = rng.normal(scale=[20.0, 20.0, 10.0])
+        yaw, max_tilt = rng.uniform(-math.pi, math.pi), rng.uniform(0.2, 1.5)
+        fz_min = (1e-3 * GRAVITY, QUATERNION_MIN_VERTICAL_ACCEL)[trial % 3 == 0]
+        dt = 1.0 / DEFAULT_GAINS.att_hz
+        state = new_pid_state(3)
+        ref_state = state.copy()
+        laws = [PIDLaw(gains[i]) for i in range(3)]
+        for _ in range(3):  # a few ticks: the PID states follow each other
+            zx, zy, zz, f = limited_thrust_direction(a, max_tilt, fz_min)
+            heading_tilt_attitude(yaw, zx, zy, zz, q_des)
+            tilt = reduced_attitude_rates(q, q_des, gains, state, dt, out)
+            want_rates, want_q, want_f, want_tilt = quaternion_attitude_reference(q, a, yaw, max_tilt, laws,
+                                                                                  ref_state, dt, fz_min)
+            np.testing.assert_allclose(q_des * math.copysign(1.0, q_des[0]), want_q, atol=1e-12)
+            assert f == pytest.approx(want_f, rel=1e-12)
+            assert tilt == pytest.approx(want_tilt, abs=1e-9)
+            np.testing.assert_allclose(out, want_rates, atol=1e-8)
+            cols = [pidmod.INTEG, pidmod.DSTATE, pidmod.PREV, pidmod.INIT]  # the law's state (the rest: caches)
+            np.testing.assert_allclose(state[:, cols], ref_state[:, cols], atol=1e-8)
+            z_des = quat_to_rotmat_np(q_des)[:, 2]
+            assert math.acos(min(1.0, z_des[2])) <= max_tilt + 1e-12  # within the tilt limit
+            q = _random_quat(rng, max_tilt=0.99 * math.pi)
+
+
+def quat_to_rotmat_np(q):
+    r = np.empty((3, 3))
+    quat_to_rotmat(q, r)
+    return r
+
+
+def test_quaternion_desired_attitude_is_the_zyx_one_for_a_tilt_along_the_heading():
+    """A thrust tilted along the heading (or across it) gives the ZYX attitude (0, θ, ψ) (or (φ, 0, ψ)), as the
+    Euler path would; the heading is kept at any tilt, 89° included."""
+    from racemj.control.attitude import heading_tilt_attitude, limited_thrust_direction
+
+    q_des = np.empty(4)
+    for yaw in (0.0, 0.7, -2.9):
+        for tilt in (0.1, 1.2, math.radians(89.0)):
+            a = GRAVITY * math.tan(tilt) * np.array([math.cos(yaw), math.sin(yaw), 0.0])
+            zx, zy, zz, f = limited_thrust_direction(a, 1.56)
+            heading_tilt_attitude(yaw, zx, zy, zz, q_des)
+            assert quat_to_rpy(q_des) == pytest.approx((0.0, tilt, yaw), abs=1e-9)
+            assert f == pytest.approx(GRAVITY / math.cos(tilt), rel=1e-12)
+            roll, pitch, _ = thrust_vector_to_attitude(a, yaw, 1.56)
+            assert (roll, pitch) == pytest.approx((0.0, tilt), abs=1e-9)  # the same reference as the ZYX path
+        a = GRAVITY * math.tan(0.5) * np.array([math.sin(yaw), -math.cos(yaw), 0.0])  # to the right: positive roll
+        heading_tilt_attitude(yaw, *limited_thrust_direction(a, 1.56)[:3], q_des)
+        assert quat_to_rpy(q_des) == pytest.approx((0.5, 0.0, yaw), abs=1e-9)
+
+
+def test_quaternion_attitude_error_is_regular_through_90_deg_of_pitch():
+    """A frame pitched nose-down from 80° through 90° to 100° with a level, same-heading reference: the quaternion
+    loop asks for a pure pitch-up rate of the tilt error (no roll, no yaw) all the way through; the ZYX loop's roll
+    and yaw errors jump by 180° at 90° (pitch = asin(·) folds back and roll and yaw flip), so its rate commands do."""
+    from racemj.control.attitude import reduced_attitude_rates
+
+    gains = DEFAULT_GAINS.as_array()[ATT_ROLL:ATT_YAW + 1]
+    kp, hi = gains[1, pidmod.KP], gains[1, pidmod.OUT_MAX]
+    level = np.array([math.cos(0.35), 0.0, 0.0, math.sin(0.35)])  # heading 0.7 rad
+    zyx_jump = []
+    for deg in np.linspace(80.0, 100.0, 41):
+        th = math.radians(deg)
+        r = Rotation.from_euler("z", 0.7) * Rotation.from_euler("y", th)  # nose down by th about the heading's y
+        x, y, z, w = r.as_quat()
+        q = np.array([w, x, y, z])
+        out = np.empty(3)
+        reduced_attitude_rates(q, level, gains, new_pid_state(3), 0.002, out)
+        assert out[0] == pytest.approx(0.0, abs=1e-9) and out[2] == pytest.approx(0.0, abs=1e-9)
+        assert out[1] == pytest.approx(max(-hi, -kp * th), rel=1e-9)
+        zyx = np.empty(3)
+        attitude_error_rates(q, 0.0, 0.0, 0.7, gains, new_pid_state(3), 0.002, zyx)
+        zyx_jump.append(abs(zyx[0]) + abs(zyx[2]))
+    assert max(zyx_jump) > 5.0  # the ZYX path's roll/yaw commands past 90° (where the quaternion path has none)

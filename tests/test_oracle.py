@@ -23,7 +23,7 @@ from scipy.spatial.transform import Rotation
 # the compiled subjects; the laws they are checked against are in tests/reference_laws.py
 from racemj.control import cascade
 from racemj.control.allocation import mix
-from racemj.control.attitude import attitude_error_rates, thrust_vector_to_attitude
+from racemj.control.attitude import QUATERNION_MIN_VERTICAL_ACCEL, attitude_error_rates, thrust_vector_to_attitude
 from racemj.control.gains import ALT, ATT_PITCH, ATT_ROLL, ATT_YAW, POS_X, POS_Y, RATE_PITCH, RATE_ROLL, RATE_YAW
 from racemj.control.pid import AW_MODE as PID_AW_MODE, DSTATE, I_LIMIT as PID_I_LIMIT, INIT, INTEG
 from racemj.control.pid import KD as PID_KD, KI as PID_KI, OUT_MAX as PID_OUT_MAX, OUT_MIN as PID_OUT_MIN
@@ -39,6 +39,7 @@ from reference_laws import (
     attitude_rates_reference,
     euler_zyx,
     mix_reference,
+    quaternion_attitude_reference,
     rot_zyx,
     tilt_reference,
 )
@@ -403,7 +404,16 @@ def reference_cascade(k, sim, p, s, cmd, mode, qpos, qvel, pid):
             att[2] = yaw_ref
         if k % p["n_alt"] == 0:
             acc[2] = pid_law(ALT, z_ref, qpos[2], p["n_alt"] * dt)
-    if k % p["n_att"] == 0:
+    if k % p["n_att"] == 0 and mode >= Mode.VELOCITY and p["attitude_law"] == 1:
+        # the quaternion loop: tilt-limited thrust axis at the heading reference, tilt first, PIDs per body axis
+        laws = [PIDLaw(gains[row]) for row in (ATT_ROLL, ATT_PITCH, ATT_YAW)]
+        rate[:], q_des, f, _ = quaternion_attitude_reference(qpos[3:7], acc, att[2], p["max_tilt"], laws,
+                                                             pid[ATT_ROLL:ATT_ROLL + 3], p["n_att"] * dt,
+                                                             QUATERNION_MIN_VERTICAL_ACCEL)
+        att[0], att[1] = euler_zyx(q_des)[:2]
+        wrench[0] = p["mass"] * f
+        out["q_des"] = q_des
+    elif k % p["n_att"] == 0:
         if mode >= Mode.VELOCITY:
             heading = euler_zyx(qpos[3:7])[2] if p["tilt_present_heading"] == 1 else att[2]
             att[0], att[1], f = tilt_reference(acc, heading, p["max_tilt"])
@@ -452,13 +462,17 @@ def _consistent_pid_block(rng, gains):
     return np.array([_consistent_pid_state(rng, row) for row in gains]) * np.r_[0.02, 0.02, 0.02, 1, 1, 1]
 
 
-@pytest.mark.parametrize("mode, present_heading", [
-    (Mode.THROTTLE, 0), (Mode.RATE, 0), (Mode.ATTITUDE, 0), (Mode.VELOCITY, 0), (Mode.VELOCITY, 1),
-    (Mode.POSITION, 0), (Mode.POSITION, 1), (Mode.PILOT, 0), (Mode.PILOT, 1)])
-def test_compiled_cascade_tick_equals_the_plain_python_reference(sim, mode, present_heading):
-    rng = np.random.default_rng(RNG_SEED + int(mode) + 10 * present_heading)
+@pytest.mark.parametrize("mode, present_heading, law", [
+    (Mode.THROTTLE, 0, 0), (Mode.RATE, 0, 0), (Mode.ATTITUDE, 0, 0), (Mode.VELOCITY, 0, 0), (Mode.VELOCITY, 1, 0),
+    (Mode.POSITION, 0, 0), (Mode.POSITION, 1, 0), (Mode.PILOT, 0, 0), (Mode.PILOT, 1, 0),
+    (Mode.ATTITUDE, 0, 1), (Mode.VELOCITY, 0, 1), (Mode.POSITION, 1, 1), (Mode.PILOT, 1, 1)])
+def test_compiled_cascade_tick_equals_the_plain_python_reference(sim, mode, present_heading, law):
+    """``law``: ``attitude_law`` (1: the quaternion loop of the velocity, position and pilot modes; the attitude
+    mode keeps its ZYX loop)."""
+    rng = np.random.default_rng(RNG_SEED + int(mode) + 10 * present_heading + 100 * law)
     P = sim.P.copy()
     P[0]["tilt_present_heading"] = present_heading
+    P[0]["attitude_law"] = law
     for trial in range(40):
         qpos, qvel, S = _random_state(rng, sim)
         qpos[3:7] = [1, 0, 0, 0] + rng.normal(scale=0.2, size=4)

@@ -7,7 +7,7 @@ import pytest
 
 from racemj.conventions import GRAVITY
 from racemj.errors import RacemjError
-from racemj.guidance.limit import LIMIT_MARGIN, LIMIT_TILT_CAP, derive_limits, limit_gains, limit_pilot
+from racemj.guidance.limit import BRAKE_SHARE, THRUST_MARGIN, derive_limits, limit_gains, limit_pilot
 from racemj.guidance.select import check_pilot
 from racemj.sim.models import gains_for
 from racemj.sim.runner import fly
@@ -24,16 +24,17 @@ def test_limit_parameters_follow_thrust_to_weight_closed_form():
         d = derive_limits(v, g)
         a_t = 4 * d.thrust_max / d.mass
         assert d.a_horizontal == pytest.approx(math.sqrt(a_t ** 2 - GRAVITY ** 2), rel=1e-12)
-        tilt = min(math.acos(GRAVITY / (LIMIT_MARGIN * a_t)), LIMIT_TILT_CAP)
-        assert d.tilt_limit == pytest.approx(tilt, rel=1e-12)
+        tilt = math.acos(GRAVITY / (THRUST_MARGIN * a_t))  # what the thrust supports, no fixed cap
+        assert d.tilt_limit == pytest.approx(tilt, rel=1e-9)
         p = limit_pilot(v, g)
-        assert p.accel == pytest.approx(min(LIMIT_MARGIN * d.a_horizontal, GRAVITY * math.tan(tilt)), rel=1e-12)
-        assert p.brake_decel == pytest.approx(LIMIT_MARGIN * p.accel, rel=1e-12)
-        assert limit_gains(v, g).max_tilt == pytest.approx(tilt)
+        assert p.accel == pytest.approx(GRAVITY * math.tan(d.tilt_limit), rel=1e-12)
+        assert p.brake_decel == pytest.approx(BRAKE_SHARE * p.accel, rel=1e-12)
+        assert p.thrust_margin == THRUST_MARGIN and p.thrust_accel0 == pytest.approx(a_t, rel=1e-12)
+        assert limit_gains(v, g).max_tilt == pytest.approx(d.tilt_limit)
     # the heavier frame (SY250, 578 g vs SY200, 567 g; same motors) has the lower T/W and horizontal acceleration
     heavy, light = derive_limits(load_vehicle("SY250"), gains_for(load_vehicle("SY250"))), \
         derive_limits(load_vehicle("SY200"), gains_for(load_vehicle("SY200")))
-    assert heavy.mass > light.mass and heavy.a_horizontal < light.a_horizontal
+    assert heavy.mass > light.mass and heavy.a_horizontal < light.a_horizontal and heavy.accel < light.accel
 
 
 def test_pilot_names_and_files():
@@ -149,7 +150,7 @@ def test_limit_pilot_oblique_settings_leave_flat_racing_line():
     assert moved == [1, 2, 6, 7]
 
 
-@pytest.mark.slow  # a narrow working point: ulp-level changes of the compiled code (another CPU's FMA use) can tip it
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["SY250", "NSY250"])
 def test_limit_pilot_split_s(name):
     # the Split-S benchmark (117-147° turns through gates entered up to 74° off their normals, 2.3-2.7 m climbs and
@@ -162,3 +163,67 @@ def test_limit_pilot_split_s(name):
     assert r.peak_current_a <= 1.05 * v.propulsion.esc.current_limit
     paper = fly(v, load_track("split_s")).result  # the same frame under the paper pilot, flown here
     assert paper.status == ExitStatus.COMPLETED and r.lap_time_s < paper.lap_time_s
+
+
+# ------------------------------------------------------------------------------ the quaternion attitude loop
+def _tilted_start(law: float, degrees: float, *, check_exit: bool = True) -> Simulator:
+    """SY250 at 30 m, heading 0.3 rad, pitched nose-down by ``degrees`` about its own y axis, asked to hover in
+    velocity mode with the ZYX (``law`` 0) or the quaternion (1) attitude loop."""
+    from dataclasses import replace
+
+    from scipy.spatial.transform import Rotation
+
+    from racemj.guidance.params import default_pilot
+
+    sim = Simulator(load_vehicle("SY250"), pilot=replace(default_pilot(), quaternion_attitude=law))
+    sim.reset((0.0, 0.0, 30.0), 0.3)
+    sim.set_check_exit(check_exit)
+    x, y, z, w = (Rotation.from_euler("z", 0.3) * Rotation.from_euler("y", math.radians(degrees))).as_quat()
+    sim.data.qpos[3:7] = [w, x, y, z]
+    sim.set_command(Mode.VELOCITY, (0.0, 0.0, 30.0, 0.3))
+    return sim
+
+
+def _tilt_deg(sim: Simulator) -> float:
+    w, x, y, z = sim.data.qpos[3:7]
+    return math.degrees(math.acos(min(1.0, max(-1.0, (w * w - x * x - y * y + z * z) / (w * w + x * x + y * y + z * z)))))
+
+
+def test_limit_pilot_flies_the_quaternion_attitude_loop_and_the_paper_pilot_the_zyx_one():
+    v = load_vehicle("SY250")
+    g = gains_for(v)
+    assert limit_pilot(v, g).quaternion_attitude == 1.0
+    assert Simulator(v, gains=limit_gains(v, g), pilot=limit_pilot(v, g)).P[0]["attitude_law"] == 1
+    assert Simulator(v).P[0]["attitude_law"] == 0  # the paper pilot (Tables 12-14) keeps its cascade
+
+
+def test_quaternion_attitude_loop_recovers_from_past_90_deg_of_pitch():
+    """Nose 100° down (past the ZYX singularity): the quaternion loop pitches straight back up, through level within
+    0.3 s with no higher tilt on the way; the ZYX loop reads the attitude as pitch 80° with roll and yaw flipped by 180°, rolls
+    the wrong way over and tips past the 110° crash limit."""
+    sim = _tilted_start(1.0, 100.0)
+    tilts = []
+    for _ in range(30):
+        assert ExitStatus(sim.step(10)) == ExitStatus.RUNNING
+        tilts.append(_tilt_deg(sim))
+    # through level within 0.3 s, never beyond the start on the way (then the velocity loop brakes the speed the
+    # fall gave, at up to ~30° of tilt)
+    assert min(tilts) < 5.0 and max(tilts) <= 100.0 + 1e-6
+    assert ExitStatus(sim.step(1200)) == ExitStatus.RUNNING
+    assert _tilt_deg(sim) < 0.5 and abs(sim.position_W[2] - 30.0) < 0.2
+    assert ExitStatus(_tilted_start(0.0, 100.0).step(1500)) == ExitStatus.CRASH_TILT
+
+
+def test_quaternion_attitude_loop_rights_an_inverted_frame():
+    """170° of tilt (nearly upside down; crash checks off): through level within 0.5 s, level and at its height
+    1.5 s after the start, the heading back at its reference."""
+    sim = _tilted_start(1.0, 170.0, check_exit=False)
+    tilts = []
+    for _ in range(50):
+        sim.step(10)
+        tilts.append(_tilt_deg(sim))
+    assert min(tilts) < 5.0 and max(tilts) <= 170.0 + 1e-6
+    sim.step(1000)
+    assert _tilt_deg(sim) < 0.5 and abs(sim.position_W[2] - 30.0) < 0.2
+    w, x, y, z = sim.data.qpos[3:7]
+    assert math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)) == pytest.approx(0.3, abs=0.01)

@@ -10,7 +10,12 @@ Attitude errors are ZYX angle errors, with the yaw error wrapped to [−π, π):
 own PID (as in the paper's Table 9 and the per-axis linear design about hover), whose output is
 an Euler-angle rate; the kinematic map ``ω_B = W(roll, pitch) · [roll̇, pitcḣ, yaẇ]`` turns those
 into body-rate commands, so the loops stay decoupled at any tilt. The map is regular everywhere;
-the Euler angles themselves are singular only at pitch = ±90°, beyond any tilt limit in use.
+the Euler angles themselves are singular at pitch = ±90°: near it the measured roll and yaw flip by 180° and the
+loop turns the wrong way. Tilt limits of 74–84° (the limit pilot's) and a step of the velocity command swing the
+pitch through it, so the velocity and pilot modes have a quaternion path too (``attitude_law`` 1, the functions at
+the end: :func:`limited_thrust_direction`, :func:`heading_tilt_attitude`, :func:`reduced_attitude_rates`), tilt
+first and regular at any tilt, as the trajectory tracker's (:func:`tilt_corrected_attitude`,
+:func:`reduced_attitude_error`).
 """
 
 from __future__ import annotations
@@ -21,10 +26,17 @@ import numpy as np
 
 from ..conventions import GRAVITY
 from ..jit import hot
-from .pid import pid_step_angle
+from .pid import pid_step, pid_step_angle
 
 _MIN_VERTICAL_ACCEL = 1e-3 * GRAVITY
 """Floor on the vertical specific force, m/s²: thrust cannot pull down, so a dive command is cut here."""
+QUATERNION_MIN_VERTICAL_ACCEL = 0.3 * GRAVITY
+"""Floor on the vertical specific force of the quaternion attitude path (``attitude_law`` 1), m/s²: a dive command
+keeps 0.3 g of collective (the idle throttle of a pilot's airmode), so the mixer keeps its attitude authority and a
+small horizontal command no longer tilts the thrust to the tilt limit (``f_z`` ≈ 0 made any horizontal request a
+full tilt, and the drone fell with no authority: Split-S's stacked-gate descent, where the altitude hold asks for
+−15 m/s²). Measured on ``split_s`` (15 seed frames × 22 ±20 % tuning settings of the limit pilot): 299 of 330 runs
+complete at the ZYX path's 1e-3 g, 313 at 0.2 g, 316 at 0.3 g, 278 at 0.5 g."""
 
 
 @hot
@@ -291,3 +303,79 @@ def _rotate(w: float, x: float, y: float, z: float, vx: float, vy: float, vz: fl
     ty = z * vx - x * vz + w * vy
     tz = x * vy - y * vx + w * vz
     return (vx + 2.0 * (y * tz - z * ty) / n2, vy + 2.0 * (z * tx - x * tz) / n2, vz + 2.0 * (x * ty - y * tx) / n2)
+
+
+# --- the velocity and pilot modes' quaternion path (PARAMS.attitude_law = 1): tilt first, valid past 90° -----------
+
+@hot
+def limited_thrust_direction(a_des_W: np.ndarray, max_tilt: float,
+                             fz_min: float = _MIN_VERTICAL_ACCEL) -> tuple[float, float, float, float]:
+    """The tilt-limited thrust direction of a desired acceleration: ``(z_x, z_y, z_z, |f|)``.
+
+    The limit of :func:`thrust_vector_to_attitude` (``f = a_des + g e_z``, ``f_z`` floored at ``fz_min`` — by default
+    just above 0, as there —, the horizontal part shortened, direction kept, to ``f_z tan(max_tilt)``), returned as
+    the unit vector ``f/|f|`` in W and the collective specific thrust ``|f|`` (m/s²) instead of ZYX angles.
+    """
+    fx = a_des_W[0]
+    fy = a_des_W[1]
+    fz = max(a_des_W[2] + GRAVITY, fz_min)
+    h = math.sqrt(fx * fx + fy * fy)
+    h_max = fz * math.tan(max_tilt)
+    if h > h_max:
+        fx *= h_max / h
+        fy *= h_max / h
+    f = math.sqrt(fx * fx + fy * fy + fz * fz)
+    return fx / f, fy / f, fz / f, f
+
+
+@hot
+def heading_tilt_attitude(yaw: float, zx: float, zy: float, zz: float, out: np.ndarray) -> None:
+    """``q_des`` ([w, x, y, z]) whose body z axis is the unit vector ``(zx, zy, zz)`` (W, ``zz > −1``) and whose
+    heading is ``yaw`` (rad): the level attitude at ``yaw`` turned by the smallest rotation onto ``z`` (about a
+    horizontal axis: :func:`tilt_corrected_attitude` of ``qz(yaw)``). Regular for every tilt below 180°, with no
+    Euler angle in it; for a tilt purely about the heading's y (x) axis it is the ZYX attitude ``(0, θ, yaw)``
+    (``(φ, 0, yaw)``)."""
+    c = math.cos(0.5 * yaw)
+    s = math.sin(0.5 * yaw)
+    # q_c = [1 + z_z, e_z × z] / n = [1 + z_z, −z_y, z_x, 0] / n; q_des = q_c ⊗ [c, 0, 0, s]
+    w = 1.0 + zz
+    n = math.sqrt(w * w + zx * zx + zy * zy)
+    if n < 1e-9:  # thrust straight down (never asked for: f_z is floored): turn about the heading's x
+        out[0] = 0.0
+        out[1] = c
+        out[2] = s
+        out[3] = 0.0
+        return
+    c0 = w / n
+    c1 = -zy / n
+    c2 = zx / n
+    out[0] = c0 * c
+    out[1] = c1 * c + c2 * s
+    out[2] = c2 * c - c1 * s
+    out[3] = c0 * s
+
+
+@hot
+def reduced_attitude_rates(q: np.ndarray, q_des: np.ndarray, gains: np.ndarray, state: np.ndarray, dt: float,
+                           out: np.ndarray) -> float:
+    """One quaternion attitude-loop tick: body-rate commands (rad/s) from the tilt-prioritised error of ``q`` to
+    ``q_des`` (:func:`reduced_attitude_error`: ``q⁻¹ ⊗ q_des = q_tilt ⊗ q_yaw``, the tilt's x, y components and the
+    yaw about body z); returns the tilt error, rad.
+
+    Each body axis's error component ``e_i`` (rad) goes through that axis's attitude PID
+    (:func:`racemj.control.pid.pid_step` with setpoint 0 and measurement ``−e_i``: ``K_p e + K_i ∫e + K_d ė``,
+    output limits, anti-windup), straight to the body rate ``ω_i`` — no Euler-rate map, so nothing is singular at
+    90° of pitch. With the seed designs' P-only attitude gains this is ``clip(K_p e_i)``, the tracker's law.
+
+    Args:
+        q, q_des: present and desired attitude ``q_WB`` [w, x, y, z], shape (4,).
+        gains: PID gains rows for roll (body x), pitch (body y), yaw (body z), shape (3, PID_GAINS_SIZE).
+        state: PID state rows, shape (3, PID_STATE_SIZE), updated in place.
+        dt: attitude-loop sample time, s.
+        out: body-rate commands (p, q, r), rad/s, shape (3,), written in place.
+    """
+    ex, ey, ez, tilt = reduced_attitude_error(q, q_des)
+    out[0] = pid_step(gains[0], state[0], 0.0, -ex, dt)
+    out[1] = pid_step(gains[1], state[1], 0.0, -ey, dt)
+    out[2] = pid_step(gains[2], state[2], 0.0, -ez, dt)
+    return tilt

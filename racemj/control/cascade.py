@@ -28,10 +28,14 @@ from ..physics.steady import max_steady_speed, throttle_for_thrust
 from .allocation import mix
 from ..conventions import GRAVITY
 from .attitude import (
+    QUATERNION_MIN_VERTICAL_ACCEL,
     attitude_error_rates,
     body_z_W,
+    heading_tilt_attitude,
+    limited_thrust_direction,
     quat_to_rpy,
     reduced_attitude_error,
+    reduced_attitude_rates,
     rotate_into_body,
     thrust_vector_to_attitude,
     tilt_corrected_attitude,
@@ -44,6 +48,10 @@ MODE_THROTTLE, MODE_RATE, MODE_ATTITUDE, MODE_VELOCITY, MODE_POSITION, MODE_PILO
 PILOT_WAYPOINTS, PILOT_TRACKING = 0, 1
 """``p.pilot_kind``: the waypoint pilot writes velocity/altitude references; the tracker writes ``s.acc_des`` and
 ``s.rate_ff`` itself (:func:`racemj.guidance.tracking.track_reference`)."""
+ATTITUDE_ZYX, ATTITUDE_QUATERNION = 0, 1
+"""``p.attitude_law`` of the velocity, position and waypoint-pilot modes: ZYX Euler angles with a PID per angle
+(:func:`racemj.control.attitude.attitude_error_rates`, the paper's cascade) or the tilt-prioritised quaternion loop
+(:func:`quaternion_attitude_tick`, valid at any tilt)."""
 
 EFFECTIVENESS_MIN = 0.2
 """Floor of the inflow effectiveness the inversion divides by (a windmilling rotor would divide by ~0)."""
@@ -155,6 +163,8 @@ def cascade_tick(k: int, p, s, cmd, mode: int, qpos, qvel, gains, pid, mixer) ->
     if due(k, p.n_att):
         if tracking:
             geometric_attitude_tick(p, s, qpos, gains)
+        elif mode >= MODE_VELOCITY and p.attitude_law == ATTITUDE_QUATERNION:
+            quaternion_attitude_tick(p, s, qpos, gains, pid)
         else:
             if mode >= MODE_VELOCITY:
                 heading = s.att_ref[2]
@@ -238,3 +248,31 @@ def geometric_attitude_tick(p, s, qpos, gains) -> None:
     s.att_ref[0] = roll
     s.att_ref[1] = pitch
     s.att_ref[2] = yaw
+
+
+@hot
+def quaternion_attitude_tick(p, s, qpos, gains, pid) -> None:
+    """The velocity, position and waypoint-pilot modes' attitude loop with ``p.attitude_law`` 1 (quaternions, no
+    Euler angle, regular at 90° of pitch): writes ``s.q_des``, ``s.rate_ref``, ``s.wrench[0]`` and, for the trace,
+    ``s.att_ref[0:2]`` (ZYX roll and pitch of ``q_des``; ``s.att_ref[2]`` keeps the heading reference).
+
+    * thrust direction: ``s.acc_des`` through the tilt limit of :func:`~racemj.control.attitude.thrust_vector_to_attitude`
+      (horizontal part shortened to ``p.max_tilt``), with the vertical specific force floored at
+      :data:`~racemj.control.attitude.QUATERNION_MIN_VERTICAL_ACCEL` (0.3 g, where the ZYX path floors at 1e-3 g), as
+      a unit vector (:func:`~racemj.control.attitude.limited_thrust_direction`);
+    * desired attitude: the level attitude at the heading reference ``s.att_ref[2]`` turned by the smallest rotation
+      onto that direction (:func:`~racemj.control.attitude.heading_tilt_attitude`). ``p.tilt_present_heading`` has no
+      part here: the error below turns the thrust axis first whatever the nose does;
+    * error, tilt first and yaw second (:func:`~racemj.control.attitude.reduced_attitude_error`), through the
+      attitude PIDs to body rates (:func:`~racemj.control.attitude.reduced_attitude_rates`: P with the seed gains,
+      their output limits);
+    * collective ``m |f|`` as the ZYX path's (so at least 0.3 m g).
+    """
+    zx, zy, zz, f = limited_thrust_direction(s.acc_des, p.max_tilt, QUATERNION_MIN_VERTICAL_ACCEL)
+    heading_tilt_attitude(s.att_ref[2], zx, zy, zz, s.q_des)
+    reduced_attitude_rates(qpos[3:7], s.q_des, gains[ATT_ROLL:ATT_ROLL + 3], pid[ATT_ROLL:ATT_ROLL + 3],
+                           p.n_att * p.dt, s.rate_ref)
+    s.wrench[0] = p.mass * f
+    roll, pitch, _ = quat_to_rpy(s.q_des)
+    s.att_ref[0] = roll
+    s.att_ref[1] = pitch

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 
+from ..conventions import GRAVITY
 from ..jit import hot
 
 TWO_PI = 2.0 * math.pi
@@ -206,3 +207,39 @@ def oblique_brake_factor(x0: float, y0: float, x1: float, y1: float, gate_yaw: f
     if c >= c_ref - OBLIQUE_TOLERANCE:
         return 1.0
     return max(c, 0.0) / c_ref
+
+
+# --- the limit pilot's envelope (racemj.guidance.limit) --------------------------------------------------------
+
+ENVELOPE_BISECTIONS = 52
+"""Bisection steps of :func:`envelope_tilt` (π/2 / 2⁵²: at the last bit of the angle), –."""
+
+
+@hot
+def full_thrust_accel(t0: float, t1: float, t2: float, v_axial: float) -> float:
+    """Full-throttle specific thrust of the four rotors at axial inflow ``v_axial`` (m/s), m/s²:
+    ``a_T = t0 + t1 V_a + t2 V_a²`` (:func:`racemj.planning.model.fit_thrust_inflow` × 4/m), at least 0."""
+    return max(t0 + (t1 + t2 * v_axial) * v_axial, 0.0)
+
+
+@hot
+def envelope_tilt(speed: float, t0: float, t1: float, t2: float, margin: float) -> float:
+    """Largest tilt at which ``margin`` (η) of the full-throttle thrust still holds the weight in level flight at
+    horizontal ``speed`` (m/s), rad: the root of
+
+        η a_T(v sin θ) cos θ = g,
+
+    the rotors' axial inflow ``v sin θ`` taking thrust away (:func:`full_thrust_accel`, non-increasing in the
+    inflow, so the left side falls with θ and the root is unique), found by :data:`ENVELOPE_BISECTIONS`
+    bisections on [0, π/2]. 0 where the thrust cannot hold the weight at all; at rest ``acos(g / (η a_T(0)))``."""
+    if margin * full_thrust_accel(t0, t1, t2, 0.0) <= GRAVITY:
+        return 0.0
+    lo = 0.0
+    hi = 0.5 * math.pi
+    for _ in range(ENVELOPE_BISECTIONS):
+        mid = 0.5 * (lo + hi)
+        if margin * full_thrust_accel(t0, t1, t2, speed * math.sin(mid)) * math.cos(mid) > GRAVITY:
+            lo = mid
+        else:
+            hi = mid
+    return lo

@@ -1,57 +1,54 @@
-"""The limit pilot: the paper's nose-at-target pilot with every limit derived from the airframe, and a racing line.
+"""The limit pilot: the paper's nose-at-target pilot with every limit derived from the airframe's envelope, and a
+racing line.
 
-:func:`limit_pilot` turns an airframe and its gains into :class:`~racemj.guidance.params.PilotParams`:
+:func:`limit_pilot` turns an airframe and its gains into :class:`~racemj.guidance.params.PilotParams`; it needs no
+plan and flies any track:
 
-* **thrust**: the per-rotor full-throttle thrust ``T`` of the one steady motor model
-  (:func:`racemj.physics.steady.steady_rotor`) at the pack voltage sagged under full throttle on all four
-  motors at :data:`LIMIT_SOC` (:func:`racemj.planning.model.sagged_full_throttle_voltage`, which solves
-  :func:`racemj.physics.steady.full_throttle`); the horizontal acceleration it leaves in level flight is
-  ``a_h = √((4T/m)² − g²)``.
-* **tilt**: the tilt at which :data:`LIMIT_MARGIN` of the thrust still holds the weight,
-  ``θ = acos(g / (margin · 4T/m))`` (at most :data:`LIMIT_TILT_CAP`): the limit pilot's run gets its gains with
-  this as the one tilt limit ``max_tilt`` (:func:`limit_gains`; the shipped gains' 60° is a paper-pilot
-  setting that caps level acceleration at ``g·tan 60° = 17 m/s²``, far below what a T/W-6 frame gives; with
-  it SY250's mean current on ``square`` stays under 20 A).
-* **acceleration, lateral limit** = ``min(margin · a_h, g·tan θ)``; **braking** one more
-  :data:`LIMIT_MARGIN` below that, and no help from drag: pitched back at speed the body's drag lifts the
-  drone and the rotors windmill (their thrust cannot be cut below what inflow gives them), so the altitude
-  hold takes thrust away and the measured deceleration at the tilt limit stays near ``g·tan(max_tilt)·0.85``
-  even at 20–27 m/s (SY250 on ``square``), not the ``+ ρ CdA v²/2m`` drag alone would add.
-  (``brake_drag`` stays 0; :func:`racemj.guidance.laws.speed_command_drag` is there for pilots that want it.)
-* **top speed**: the drag balance at the tilt limit, ``m g tanθ = ½ ρ CdA(θ) v²``, or less where the rotors,
-  losing thrust to the axial inflow ``v sinθ`` (:func:`racemj.planning.model.fit_thrust_inflow`), can no longer
-  hold ``m g / (4 cosθ)`` each.
-* **velocity gain**: the attitude loop's bandwidth (its P gain, rad/s per rad, with a rate loop much faster)
-  over :data:`VELOCITY_BANDWIDTH_RATIO`, so the velocity loop stays well inside the attitude loop.
-* **braking lead**: the velocity loop lags its command by ``1/velocity_gain``, so the pilot brakes that much flight
-  time earlier (``brake_lead``): without it the drone reached the tight turns of ``cross``, ``h`` and ``i`` at about
-  twice the turn-entry speed (NSY230: 12.9 m/s for 5.0), swung 4 m wide and met the next gate's pole.
+* **thrust**: the four rotors' full-throttle specific thrust ``a_T(V_a) = t0 + t1 V_a + t2 V_a²`` at the pack voltage
+  sagged under full throttle at :data:`LIMIT_SOC` (:func:`racemj.planning.model.sagged_full_throttle_voltage`, the
+  one steady model :func:`racemj.physics.steady.full_throttle`, ESC limit included), falling with the axial inflow
+  ``V_a`` as the simulator's rotor does (:func:`racemj.planning.model.fit_thrust_inflow`, × 4/m).
+* **tilt**: the tilt at which the share :data:`THRUST_MARGIN` (η) of that thrust holds the weight,
+  ``θ₀ = acos(g / (η a_T(0)))``, no fixed cap: SY250 (T/W 5.9) 73.7°, a frame with 20 % less thrust 69.5°. The run's
+  gains get it as their one ``max_tilt`` (:func:`limit_gains`). The rest of the thrust is the attitude loop's (the
+  mixer keeps roll and pitch authority), the altitude hold's and the sag's below 50 % charge.
+* **attitude loop**: the cascade's quaternion path (``quaternion_attitude``, :func:`racemj.control.cascade.
+  quaternion_attitude_tick`): the thrust axis first, then the heading, regular at any tilt, with 0.3 g of collective
+  kept in a dive. The paper's ZYX Euler-angle loop is singular at 90° of pitch: with the envelope's 74–84° tilt
+  limits a gate's velocity step swung the pitch through it and tumbled frames (SY250 with +5 % or +10 % motor KV on
+  ``square``, SY230 on ``split_s``).
+* **acceleration** ``A = g tan θ₀`` (``accel``), and **at each moment** no more than ``g tan θ(v)``, the tilt at which
+  η of the thrust holds the weight at the present speed ``v`` with the inflow ``v sin θ`` it causes (the compiled
+  :func:`racemj.guidance.laws.envelope_tilt`, ``thrust_accel0..2`` and ``thrust_margin`` in the parameters):
+  SY250's falls from 33.6 m/s² at rest to 16 m/s² at 30 m/s.
+* **braking** :data:`BRAKE_SHARE` of ``A``, started ``1/velocity_gain`` seconds of flight early for the velocity loop's
+  lag (``brake_lead``); **turns**: the turn-entry speeds of the racing line below with the lateral acceleration
+  :data:`TURN_SHARE` × ``A``; **top speed**: the drag balance at the tilt limit, ``m g tanθ = ½ ρ CdA(θ) v²``, or less
+  where the rotors, losing thrust to the axial inflow ``v sinθ``, can no longer hold ``m g / (4 cosθ)`` each. All of
+  them scale with the thrust: a frame with more thrust or less mass gets a larger ``A`` and laps faster, by about
+  ``√(A_ref/A)`` (tests/test_limit_envelope.py).
+* **velocity gain**: the attitude loop's bandwidth (its P gain, rad/s per rad) over :data:`VELOCITY_BANDWIDTH_RATIO`.
 * **yaw rate**: Betaflight's default full-stick rate (670 °/s, :data:`racemj.planning.model.BETAFLIGHT_MAX_RATE`).
 
-The racing line (:func:`racing_targets`): the pilot aims not at a gate's centre but inside its opening,
-towards the inside of the turn that follows (as far as the opening allows with the drone's radius and
-``gate_clearance`` to the poles), switches at the gate-plane crossing, and enters each turn at the speed
-whose swing-wide ``R (1 − cos Δψ)``, ``R = v²/a_lat``, stays within ``turn_excursion`` plus the aim offset.
+The racing line (:func:`racing_targets`): the pilot aims not at a gate's centre but inside its opening, towards the
+inside of the turn that follows (as far as the opening allows with the drone's radius and ``gate_clearance`` to the
+poles), switches at the gate-plane crossing, and enters each turn at the speed whose swing-wide ``R (1 − cos Δψ)``,
+``R = v²/a_lat``, plus the velocity loop's lag stays within ``turn_excursion`` plus the aim offset.
 
-Gates entered far off their normals, altitude changes (``split_s``; none of it touches the five flat tracks, whose
-bisector gates of 90° turns are entered at exactly 45° and which have no climbs: their laps are unchanged):
+Gates entered far off their normals, altitude changes (``split_s``; the five flat tracks have neither):
 
-* **oblique gates** (entered more than :data:`OBLIQUE_ENTRY` = 45° off the normal; ``split_s`` gates 1, 2, 6, 7 at
-  59°, 64°, 53°, 74°): seen along the flight line the opening is only ``W cos α`` wide and the legs in and out
-  both pass the pole on the inside of the turn at ``(W/2 + r_pole) cos α`` (0.35 m at gate 7, 0.11 m left beside a
-  0.19 m drone). The pilot aims :data:`OBLIQUE_AIM_OFFSET` from the centre away from that pole instead of towards
-  it, and brakes for such a gate at ``cos α / cos 45°`` of its deceleration
-  (:func:`racemj.guidance.laws.oblique_brake_factor`): the velocity loop's lag carries the drone into the turn by
-  an amount that grows with the deceleration it brakes at, and the turn-around past the inside pole was what every
-  frame struck (gate 2) before.
-* **altitude-changing legs**: braking there at :data:`VERTICAL_BRAKE` of the deceleration, since the altitude hold
-  takes part of the thrust the tilt limit leaves; and the altitude reference ends a climb at
-  :data:`CLIMB_DECEL_G` · g, since a climb stopped at once (2–3 m/s) makes the altitude hold ask about ``−g``, which
-  takes the collective, and with it the attitude authority, to nothing (the drone tumbled after gates 4 and 1).
+* **oblique gates** (entered more than :data:`OBLIQUE_ENTRY` off the normal): the pilot aims
+  :data:`OBLIQUE_AIM_OFFSET` from the centre away from the inside pole and brakes for such a gate at
+  ``cos α / cos 45°`` of its deceleration (:func:`racemj.guidance.laws.oblique_brake_factor`).
+* **altitude-changing legs**: braking at :data:`VERTICAL_BRAKE` of the deceleration; the altitude reference ends a
+  climb at :data:`CLIMB_DECEL_G` · g.
+* **stacked gates** (Split-S's gate 5 under gate 4): the pilot waits at a hold point 2 m before the lower gate until
+  at its height, closing in on the point at most at :data:`HOLD_GAIN` × its distance (the braking profile
+  ``√(2 a d)`` has no bound on its gain as ``d → 0``: at the envelope's deceleration the drone chattered round the
+  point at 60–70° of tilt) and facing the way through the gate meanwhile (the bearing of a point centimetres away
+  swung the nose round, and turning the nose 180° at release while accelerating at 70° of tilt tumbled the drone).
 
-These four settings were tuned on the 15 seed frames on ``split_s`` and the result is sensitive to them: with the
-aim offset at 0.35 or 0.45 m instead of 0.4 m, with 0.75 instead of 0.7 as the vertical share, or with 0.4 g as the
-climb deceleration, one frame of the 15 (NSY250 or SY250) still crashes.
+:data:`TUNING` lists the tuning constants; the tests move each by ±20 %.
 """
 
 from __future__ import annotations
@@ -67,8 +64,14 @@ from .params import PilotParams
 
 LIMIT_SOC = 0.5
 """State of charge at which the limit pilot's thrust is computed (mid-race, as the planner's), –."""
-LIMIT_MARGIN = 0.85
-"""Share of the available horizontal acceleration the limit pilot plans with, –."""
+THRUST_MARGIN = 0.6
+"""Share ``η`` of the full-throttle thrust the limit pilot tilts for, –: the tilt limit is the tilt at which that share
+holds the weight, ``acos(g / (η a_T))``; the rest is left to the attitude loop (the mixer keeps roll and pitch
+authority), to the altitude hold and to the sag below :data:`LIMIT_SOC`."""
+BRAKE_SHARE = 0.85
+"""Share of the envelope's horizontal acceleration the limit pilot brakes with, –."""
+TURN_SHARE = 1.0
+"""Share of the envelope's horizontal acceleration the limit pilot's turn-entry speeds are computed with, –."""
 VELOCITY_BANDWIDTH_RATIO = 2.0
 """Attitude-loop bandwidth over the limit pilot's velocity gain, –."""
 MIN_TURN_SPEED = 2.0
@@ -77,8 +80,6 @@ TURN_EXCURSION = 1.0
 """Swing-wide past the next leg the limit pilot accepts beyond its aim offset, m (the paper pilot's)."""
 GATE_CLEARANCE = 0.9
 """Clearance between the drone's edge and a pole when the limit pilot aims inside an opening, m."""
-LIMIT_TILT_CAP = math.radians(70.0)
-"""Largest tilt limit the limit pilot's run is given, rad (the ZYX attitude map degrades towards 90°)."""
 OBLIQUE_ENTRY = math.radians(45.0)
 """Entry angle off a gate's normal beyond which the limit pilot brakes more gently and aims away from the inside
 pole, rad: the bisector gate of a 90° turn (every gate of the flat tracks) is entered at exactly 45°."""
@@ -89,8 +90,15 @@ VERTICAL_BRAKE = 0.7
 """Share of its braking deceleration the limit pilot plans with on a leg that changes altitude, –."""
 CLIMB_DECEL_G = 0.5
 """Vertical deceleration at the top of a climb the limit pilot's altitude reference plans with, in g."""
+HOLD_GAIN = 2.0
+"""Speed per metre to a stacked gate's hold point at which the limit pilot closes in on it, 1/s (half the velocity
+gain: the point is held by a position loop, not braked for at the full deceleration)."""
 FULL_OFFSET_TURN = math.radians(45.0)
 """Turn at a gate from which the aim point sits at the full offset inside the opening (less: proportionally), rad."""
+
+TUNING = ("THRUST_MARGIN", "BRAKE_SHARE", "TURN_SHARE", "VELOCITY_BANDWIDTH_RATIO", "TURN_EXCURSION",
+          "GATE_CLEARANCE", "OBLIQUE_ENTRY", "OBLIQUE_AIM_OFFSET", "VERTICAL_BRAKE", "CLIMB_DECEL_G", "HOLD_GAIN")
+"""The limit pilot's tuning constants (the robustness tests move each by ±20 %)."""
 
 
 @dataclass(frozen=True)
@@ -110,9 +118,10 @@ class LimitDerivation:
     top_speed_thrust: float
     attitude_bandwidth: float
     tilt_limit: float
+    thrust_accel: tuple
 
     def as_dict(self) -> dict:
-        return {k: float(v) for k, v in self.__dict__.items()}
+        return {k: (list(v) if isinstance(v, tuple) else float(v)) for k, v in self.__dict__.items()}
 
 
 def drag_area_at_tilt(cda_B, tilt: float) -> float:
@@ -121,13 +130,15 @@ def drag_area_at_tilt(cda_B, tilt: float) -> float:
     return float(cda_B[0] * math.cos(tilt) ** 2 + cda_B[2] * math.sin(tilt) ** 2)
 
 
-def derive_limits(vehicle, gains, *, soc: float = LIMIT_SOC, margin: float = LIMIT_MARGIN) -> LimitDerivation:
+def derive_limits(vehicle, gains, *, soc: float = LIMIT_SOC, margin: float | None = None) -> LimitDerivation:
     """The limit pilot's physical limits of ``vehicle`` flown with ``gains`` (see the module docstring)."""
     from ..physics.steady import steady_rotor
     from ..planning.model import fit_thrust_inflow, sagged_full_throttle_voltage
     from ..sim.models import compile_model
     from ..sim.simulator import read_geometry
+    from .laws import envelope_tilt
 
+    margin = THRUST_MARGIN if margin is None else margin
     prop = vehicle.propulsion
     mass = read_geometry(compile_model(vehicle)).mass
     v_sag = sagged_full_throttle_voltage(prop, soc)
@@ -135,15 +146,14 @@ def derive_limits(vehicle, gains, *, soc: float = LIMIT_SOC, margin: float = LIM
     t_max = float(full.thrust)
     a_t = 4.0 * t_max / mass
     a_h = math.sqrt(max(a_t * a_t - GRAVITY * GRAVITY, 0.0))
-    theta = min(math.acos(min(1.0, GRAVITY / (margin * a_t))), LIMIT_TILT_CAP)
+    c0, c1, c2 = fit_thrust_inflow(float(full.omega), prop)
+    thrust_accel = (4.0 * c0 / mass, 4.0 * c1 / mass, 4.0 * c2 / mass)
+    theta = envelope_tilt(0.0, *thrust_accel, margin)
     a_tilt = GRAVITY * math.tan(theta)
-    accel = min(margin * a_h, a_tilt)
     cda = prop.drag.as_array()
-    brake_tilt = math.atan2(accel, GRAVITY)
-    brake_drag = AIR_DENSITY * drag_area_at_tilt(cda, brake_tilt) / (2.0 * mass)
+    brake_drag = AIR_DENSITY * drag_area_at_tilt(cda, theta) / (2.0 * mass)
     # top speed: the fastest level flight over tilts up to the limit, each the smaller of the drag balance
     # m g tanφ = ½ ρ CdA(φ) v² and the speed where the inflow v sinφ leaves each rotor under m g / (4 cosφ)
-    c0, c1, c2 = fit_thrust_inflow(float(full.omega), prop)
     v_drag = v_thrust = 0.0
     best = 0.0
     for phi in np.linspace(math.radians(5.0), theta, 60):
@@ -158,32 +168,37 @@ def derive_limits(vehicle, gains, *, soc: float = LIMIT_SOC, margin: float = LIM
         if min(vd, vt) > best:
             best, v_drag, v_thrust = min(vd, vt), vd, vt
     return LimitDerivation(soc=soc, v_sag=v_sag, thrust_max=t_max, mass=mass, thrust_to_weight=a_t / GRAVITY,
-                           a_horizontal=a_h, a_tilt=a_tilt, accel=accel, brake_drag=brake_drag,
+                           a_horizontal=a_h, a_tilt=a_tilt, accel=a_tilt, brake_drag=brake_drag,
                            top_speed_drag=v_drag, top_speed_thrust=v_thrust,
-                           attitude_bandwidth=float(min(gains.att_roll.kp, gains.att_pitch.kp)), tilt_limit=theta)
+                           attitude_bandwidth=float(min(gains.att_roll.kp, gains.att_pitch.kp)), tilt_limit=theta,
+                           thrust_accel=thrust_accel)
 
 
-def limit_gains(vehicle, gains, *, soc: float = LIMIT_SOC, margin: float = LIMIT_MARGIN):
+def limit_gains(vehicle, gains, *, soc: float = LIMIT_SOC, margin: float | None = None):
     """``gains`` with the limit pilot's tilt limit (:func:`derive_limits`) as their one ``max_tilt``."""
     from dataclasses import replace
 
     return replace(gains, max_tilt=derive_limits(vehicle, gains, soc=soc, margin=margin).tilt_limit)
 
 
-def limit_pilot(vehicle, gains, *, soc: float = LIMIT_SOC, margin: float = LIMIT_MARGIN) -> PilotParams:
+def limit_pilot(vehicle, gains, *, soc: float = LIMIT_SOC, margin: float | None = None) -> PilotParams:
     """The limit pilot of ``vehicle`` flown with ``gains`` (module docstring)."""
     from ..planning.model import BETAFLIGHT_MAX_RATE
 
     d = derive_limits(vehicle, gains, soc=soc, margin=margin)
     top = min(d.top_speed_drag, d.top_speed_thrust)
     velocity_gain = d.attitude_bandwidth / VELOCITY_BANDWIDTH_RATIO
-    return PilotParams(switch_radius=0.25, top_speed=top, accel=d.accel, brake_decel=margin * d.accel,
-                       lateral_accel_limit=d.accel, turn_excursion=TURN_EXCURSION,
+    return PilotParams(switch_radius=0.25, top_speed=top, accel=d.accel, brake_decel=BRAKE_SHARE * d.accel,
+                       lateral_accel_limit=TURN_SHARE * d.accel, turn_excursion=TURN_EXCURSION,
                        min_turn_speed=min(MIN_TURN_SPEED, top), yaw_rate_limit=BETAFLIGHT_MAX_RATE,
                        velocity_gain=velocity_gain, brake_drag=0.0, racing_line=1.0,
                        gate_clearance=GATE_CLEARANCE, brake_lead=1.0 / velocity_gain,
                        tilt_present_heading=1.0, climb_decel=CLIMB_DECEL_G * GRAVITY, oblique_entry=OBLIQUE_ENTRY,
-                       vertical_brake=VERTICAL_BRAKE, oblique_aim_offset=OBLIQUE_AIM_OFFSET)
+                       vertical_brake=VERTICAL_BRAKE, oblique_aim_offset=OBLIQUE_AIM_OFFSET,
+                       thrust_accel0=d.thrust_accel[0], thrust_accel1=d.thrust_accel[1],
+                       thrust_accel2=d.thrust_accel[2],
+                       thrust_margin=THRUST_MARGIN if margin is None else margin, hold_gain=HOLD_GAIN,
+                       quaternion_attitude=1.0)
 
 
 def _leg_directions(track, points: np.ndarray) -> np.ndarray:

@@ -25,8 +25,9 @@ DEFAULT_PILOT_FILE = Path(__file__).resolve().parent / "default_pilot.yaml"
 (P_SWITCH_RADIUS, P_TOP_SPEED, P_ACCEL, P_BRAKE_DECEL, P_LATERAL_ACCEL_LIMIT, P_TURN_EXCURSION,
  P_MIN_TURN_SPEED, P_YAW_RATE_LIMIT, P_VELOCITY_GAIN, P_BRAKE_DRAG, P_RACING_LINE, P_GATE_CLEARANCE,
  P_BRAKE_LEAD, P_TILT_PRESENT_HEADING, P_CLIMB_DECEL, P_OBLIQUE_ENTRY, P_VERTICAL_BRAKE,
- P_OBLIQUE_AIM_OFFSET) = range(18)
-P_SIZE = 18
+ P_OBLIQUE_AIM_OFFSET, P_THRUST_ACCEL0, P_THRUST_ACCEL1, P_THRUST_ACCEL2, P_THRUST_MARGIN,
+ P_HOLD_GAIN, P_QUATERNION_ATTITUDE) = range(24)
+P_SIZE = 24
 
 
 @dataclass(frozen=True)
@@ -78,6 +79,21 @@ class PilotParams:
             the tilt limit leaves, so less is left to brake with; 0: the full deceleration (the paper's pilot).
         oblique_aim_offset: with ``racing_line``, how far the aim point of a gate entered beyond ``oblique_entry``
             moves from the centre away from the inside pole (towards the outside of the turn), m; 0: none.
+        thrust_accel0, thrust_accel1, thrust_accel2: the full-throttle specific thrust of the four rotors at axial
+            inflow ``V_a``, ``a_T = t0 + t1 V_a + t2 V_a²`` (m/s², 1/s, 1/m; :mod:`racemj.guidance.limit`): with
+            ``t0`` > 0 the speed command rises at most at ``g tan θ(v)``, the tilt at which ``thrust_margin`` of that
+            thrust holds the weight at the present speed ``v`` (:func:`racemj.guidance.laws.envelope_tilt`), and at
+            most at ``accel``; ``t0`` = 0: at ``accel`` (the paper's pilot).
+        thrust_margin: the share ``η`` of that thrust, –.
+        hold_gain: at the hold point before a stacked gate (where the pilot waits until at the gate's height), the
+            speed command is at most this times the distance to the point, 1/s (the braking profile ``√(2 a d)`` has
+            no bound on its gain as ``d → 0``), and the nose turns to the way through the gate, not to the point (the
+            bearing of a point centimetres away swings round, and the gate is where the pilot goes next); 0:
+            neither (the paper's pilot).
+        quaternion_attitude: 1: the cascade's attitude loop in the velocity and pilot modes is the tilt-prioritised
+            quaternion loop (:func:`racemj.control.cascade.quaternion_attitude_tick`: thrust axis first, then the
+            heading, regular at any tilt; ``tilt_present_heading`` has no part in it); 0: the ZYX Euler-angle PIDs
+            (the paper's cascade, singular at 90° of pitch).
     """
 
     switch_radius: float
@@ -98,6 +114,12 @@ class PilotParams:
     oblique_entry: float = 0.0
     vertical_brake: float = 0.0
     oblique_aim_offset: float = 0.0
+    thrust_accel0: float = 0.0
+    thrust_accel1: float = 0.0
+    thrust_accel2: float = 0.0
+    thrust_margin: float = 0.0
+    hold_gain: float = 0.0
+    quaternion_attitude: float = 0.0
 
     def __post_init__(self) -> None:
         validate_pilot({f.name: getattr(self, f.name) for f in fields(self)}, None)
@@ -127,12 +149,23 @@ _YAML_KEYS = {
     "oblique_entry_deg": ("oblique_entry", DEG),
     "vertical_brake": ("vertical_brake", 1.0),
     "oblique_aim_offset_m": ("oblique_aim_offset", 1.0),
+    "thrust_accel0_m_s2": ("thrust_accel0", 1.0),
+    "thrust_accel1_per_s": ("thrust_accel1", 1.0),
+    "thrust_accel2_per_m": ("thrust_accel2", 1.0),
+    "thrust_margin": ("thrust_margin", 1.0),
+    "hold_gain_per_s": ("hold_gain", 1.0),
+    "quaternion_attitude": ("quaternion_attitude", 1.0),
 }
+_SIGNED_FIELDS = ("thrust_accel1", "thrust_accel2")
+"""Fields of any sign (a fit's slope and curvature of the thrust lost to inflow)."""
 _NONNEG_FIELDS = ("brake_drag", "racing_line", "gate_clearance", "brake_lead", "tilt_present_heading",
-                  "climb_decel", "oblique_entry", "vertical_brake", "oblique_aim_offset")
+                  "climb_decel", "oblique_entry", "vertical_brake", "oblique_aim_offset", "thrust_accel0",
+                  "thrust_margin", "hold_gain", "quaternion_attitude")
 """Fields that may be 0 (every other one must be > 0)."""
 _OPTIONAL_KEYS = ("brake_drag_per_m", "racing_line", "gate_clearance_m", "brake_lead_s", "tilt_present_heading",
-                  "climb_decel_m_s2", "oblique_entry_deg", "vertical_brake", "oblique_aim_offset_m")
+                  "climb_decel_m_s2", "oblique_entry_deg", "vertical_brake", "oblique_aim_offset_m",
+                  "thrust_accel0_m_s2", "thrust_accel1_per_s", "thrust_accel2_per_m", "thrust_margin",
+                  "hold_gain_per_s", "quaternion_attitude")
 """Keys a pilot file may leave out even in the shipped default file (their dataclass defaults: the paper's pilot)."""
 _KEY_OF_FIELD = {f: k for k, (f, _) in _YAML_KEYS.items()}
 
@@ -148,6 +181,8 @@ def validate_pilot(values: dict[str, float], source: Any) -> None:
     for field, v in values.items():
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
             raise err(field, "a finite number")
+        if field in _SIGNED_FIELDS:
+            continue
         if field in _NONNEG_FIELDS:
             if v < 0:
                 raise err(field, "a finite number >= 0")
@@ -157,6 +192,12 @@ def validate_pilot(values: dict[str, float], source: Any) -> None:
         raise err("racing_line", "0 (straight at the gate centres) or 1 (racing line)")
     if values.get("tilt_present_heading", 0.0) not in (0.0, 1.0):
         raise err("tilt_present_heading", "0 (tilt about the commanded heading) or 1 (about the present heading)")
+    if values.get("quaternion_attitude", 0.0) not in (0.0, 1.0):
+        raise err("quaternion_attitude", "0 (ZYX Euler-angle attitude loop) or 1 (quaternion, tilt first)")
+    if values.get("thrust_margin", 0.0) > 1.0:
+        raise err("thrust_margin", "a share in [0, 1]")
+    if values.get("thrust_accel0", 0.0) > 0.0 and not values.get("thrust_margin", 0.0) > 0.0:
+        raise err("thrust_margin", "a share in (0, 1] where thrust_accel0_m_s2 > 0")
     if values.get("vertical_brake", 0.0) > 1.0:
         raise err("vertical_brake", "a share in [0, 1]")
     if values.get("oblique_entry", 0.0) >= 0.5 * math.pi:
@@ -189,7 +230,8 @@ def pilot_from_dict(data: dict, source: str | Path | None = None,
     values: dict[str, float] = {}
     for key, (field, factor) in _YAML_KEYS.items():
         if key in data:
-            values[field] = number(data[key], source, key, positive=field not in _NONNEG_FIELDS,
+            signed = field in _SIGNED_FIELDS
+            values[field] = number(data[key], source, key, positive=not signed and field not in _NONNEG_FIELDS,
                                    nonneg=field in _NONNEG_FIELDS) * factor
     missing = [f for f in fields(PilotParams) if f.name not in values]
     if missing and base is None and all(f.default is not MISSING for f in missing):

@@ -9,14 +9,17 @@ One call of :func:`pilot_update` per control tick:
 2. **Nose** (eq 9): ``ψ_ref`` slews towards ``atan2(y_t − y, x_t − x)`` at ``yaw_rate_limit``.
 3. **Throttle**: the speed command follows the braking profile
    ``min(v_top, √(v_turn[target]² + 2 a_brake (d − r_switch)))`` — the turn-entry speed is
-   reached where eq 8 switches — and rises at most at ``accel``. With ``oblique_entry`` a gate entered far off
+   reached where eq 8 switches — and rises at most at ``accel`` (with ``thrust_accel0`` > 0 at most at the
+   envelope's ``g tan θ(v)`` at the present speed too). With ``oblique_entry`` a gate entered far off
    its normal is braked for more gently (:func:`racemj.guidance.laws.oblique_brake_factor`), with
    ``vertical_brake`` a leg that changes altitude too.
 4. **Velocity**: the horizontal velocity command points straight at the target.
 5. **Altitude**: ``z_ref`` moves linearly from the previous waypoint's altitude to the
    target's over the first ``Z_LEAD`` of the leg (the waypoint altitude on flat tracks), on a climb no faster
    than ``√(2 climb_decel (z_target − z_ref))`` where ``climb_decel`` > 0; a stacked gate
-   (over or under the last) is approached only once at its height.
+   (over or under the last) is approached only once at its height (until then the pilot holds at a point
+   :data:`STACK_HOLD_M` back; with ``hold_gain`` > 0 it closes in at most at ``hold_gain`` × its distance and
+   faces the way through the gate meanwhile).
 
 ``out`` holds the command and is the pilot's memory (ψ_ref and speed from the last tick):
 initialise it with :func:`pilot_reset`. :class:`PilotReference` is the same pilot in plain
@@ -33,9 +36,11 @@ from numba import njit
 
 from ..jit import hot
 from ..tracks.track import GATE_CX, GATE_CY, GATE_CZ, GATE_HAS, GATE_HEIGHT, GATE_WIDTH, GATE_YAW, Track
+from ..conventions import GRAVITY
 from .laws import (
     CROSS_NONE,
     CROSS_OPENING,
+    envelope_tilt,
     gate_crossing,
     heading_to,
     oblique_brake_factor,
@@ -53,7 +58,12 @@ from .params import (
     P_BRAKE_DRAG,
     P_CLIMB_DECEL,
     P_OBLIQUE_ENTRY,
+    P_HOLD_GAIN,
     P_SWITCH_RADIUS,
+    P_THRUST_ACCEL0,
+    P_THRUST_ACCEL1,
+    P_THRUST_ACCEL2,
+    P_THRUST_MARGIN,
     P_TOP_SPEED,
     P_VERTICAL_BRAKE,
     P_YAW_RATE_LIMIT,
@@ -178,10 +188,15 @@ def pilot_step(px: float, py: float, pz: float, prev_px: float, prev_py: float, 
         tx = tx - STACK_HOLD_M * math.cos(gates[target, GATE_YAW])
         ty = ty - STACK_HOLD_M * math.sin(gates[target, GATE_YAW])
         v_entry = 0.0  # stop there
+        holding = params[P_HOLD_GAIN] > 0.0
+    else:
+        holding = False
     dx = tx - px
     dy = ty - py
     dist = math.sqrt(dx * dx + dy * dy)
-    if dist > 0.0:  # exactly on the target: keep the nose where it is
+    if holding:  # waiting to be at the stacked gate's height: face the way through it
+        out[OUT_PSI_REF] = slew_angle(out[OUT_PSI_REF], gates[target, GATE_YAW], params[P_YAW_RATE_LIMIT], dt)
+    elif dist > 0.0:  # exactly on the target: keep the nose where it is
         out[OUT_PSI_REF] = slew_angle(out[OUT_PSI_REF], heading_to(px, py, tx, ty),
                                       params[P_YAW_RATE_LIMIT], dt)
 
@@ -200,7 +215,17 @@ def pilot_step(px: float, py: float, pz: float, prev_px: float, prev_py: float, 
         v_profile = speed_command_drag(d_brake, v_entry, params[P_TOP_SPEED], brake_decel, params[P_BRAKE_DRAG])
     else:
         v_profile = speed_command(d_brake, v_entry, params[P_TOP_SPEED], brake_decel)
-    speed = min(v_profile, out[OUT_SPEED] + params[P_ACCEL] * dt)
+    accel = params[P_ACCEL]
+    if params[P_THRUST_ACCEL0] > 0.0:
+        # the envelope at the present speed: the rotors lose thrust to the axial inflow
+        vx = (px - prev_px) / dt
+        vy = (py - prev_py) / dt
+        tilt = envelope_tilt(math.sqrt(vx * vx + vy * vy), params[P_THRUST_ACCEL0], params[P_THRUST_ACCEL1],
+                             params[P_THRUST_ACCEL2], params[P_THRUST_MARGIN])
+        accel = min(accel, GRAVITY * math.tan(tilt))
+    if holding:
+        v_profile = min(v_profile, params[P_HOLD_GAIN] * dist)  # a position loop near the hold point
+    speed = min(v_profile, out[OUT_SPEED] + accel * dt)
     out[OUT_SPEED] = speed
     if dist > 0.0:
         out[OUT_VX] = speed * dx / dist

@@ -191,6 +191,7 @@ class Simulator:
         p["max_tilt"] = self.gains.max_tilt
         p["velocity_gain"] = self.pilot.velocity_gain
         p["tilt_present_heading"] = int(self.pilot.tilt_present_heading > 0.5)
+        p["attitude_law"] = int(self.pilot.quaternion_attitude > 0.5)
         p["timeout_steps"] = np.inf
         p["check_exit"] = 1
         lim = self.limits

@@ -137,6 +137,8 @@ PARAMS = _r(
     ("velocity_gain", (), "1/s", "velocity-tracking gain of the velocity and pilot modes"),
     ("tilt_present_heading", (), "–", "1: acceleration → roll/pitch about the present heading; 0: the commanded one",
      "i8"),
+    ("attitude_law", (), "–", "velocity, position and waypoint-pilot modes' attitude loop: 0 ZYX Euler PIDs; "
+     "1 tilt-prioritised quaternion (reduced attitude, valid past 90° of pitch)", "i8"),
     # run
     ("trace_every", (), "steps", "physics steps per trace row (0: no trace)", "i8"),
     ("timeout_steps", (), "steps", "steps after which a run ends with TIMEOUT (inf: never)"),
@@ -198,7 +200,8 @@ STATE = _r(
     ("rate_ff", V3, "rad/s", "trajectory tracker: feed-forward body rates added to the attitude loop's output"),
     ("track_err", (), "m", "trajectory tracker: position error |p_ref − p| at the last tick"),
     ("q_ref", (4,), "–", "trajectory tracker: planned attitude q_WB [w, x, y, z] at the reference clock"),
-    ("q_des", (4,), "–", "trajectory tracker: desired attitude q_WB of the last attitude tick (plan, tilt-corrected)"),
+    ("q_des", (4,), "–", "desired attitude q_WB of the last quaternion attitude tick (tracker: plan, tilt-corrected; "
+     "attitude_law 1: heading reference, tilt-limited thrust direction)"),
     ("torque_ff", V3, "N·m", "trajectory tracker: planned body torques fed forward to the mixer (clock-scaled)"),
     ("f_thrust", V3, "m/s²", "trajectory tracker: specific thrust vector the collective is set from (W)"),
     # trace interval accumulators (emptied at each trace row)
