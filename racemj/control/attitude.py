@@ -102,6 +102,22 @@ def tilt_acceleration_limit(max_tilt: float) -> float:
 
 
 @hot
+def limited_specific_force(a_des_W: np.ndarray, max_tilt: float, fz_min: float) -> tuple[float, float, float, float]:
+    """The specific force ``f = a_des + g e_z`` (m/s², W) the thrust is asked for, limited: ``f_z`` floored at
+    ``fz_min`` (thrust cannot pull down), then the horizontal part shortened, direction kept, to ``f_z tan(max_tilt)``.
+    Returns ``(f_x, f_y, f_z, |f|)``; the one limit of both attitude paths."""
+    fx = a_des_W[0]
+    fy = a_des_W[1]
+    fz = max(a_des_W[2] + GRAVITY, fz_min)
+    h = math.sqrt(fx * fx + fy * fy)
+    h_max = fz * math.tan(max_tilt)
+    if h > h_max:
+        fx *= h_max / h
+        fy *= h_max / h
+    return fx, fy, fz, math.sqrt(fx * fx + fy * fy + fz * fz)
+
+
+@hot
 def thrust_vector_to_attitude(a_des_W: np.ndarray, yaw_ref: float, max_tilt: float) -> tuple[float, float, float]:
     """Map a desired acceleration to ``(roll_ref, pitch_ref, collective_accel)`` at heading ``yaw_ref``.
 
@@ -119,15 +135,7 @@ def thrust_vector_to_attitude(a_des_W: np.ndarray, yaw_ref: float, max_tilt: flo
     Returns:
         roll_ref, pitch_ref (rad) and the collective specific thrust |f| (m/s²; thrust = mass · |f|).
     """
-    fx = a_des_W[0]
-    fy = a_des_W[1]
-    fz = max(a_des_W[2] + GRAVITY, _MIN_VERTICAL_ACCEL)
-    h = math.sqrt(fx * fx + fy * fy)
-    h_max = fz * math.tan(max_tilt)
-    if h > h_max:
-        fx *= h_max / h
-        fy *= h_max / h
-    f = math.sqrt(fx * fx + fy * fy + fz * fz)
+    fx, fy, fz, f = limited_specific_force(a_des_W, max_tilt, _MIN_VERTICAL_ACCEL)
     cy = math.cos(yaw_ref)
     sy = math.sin(yaw_ref)
     bx = (cy * fx + sy * fy) / f
@@ -316,15 +324,7 @@ def limited_thrust_direction(a_des_W: np.ndarray, max_tilt: float,
     just above 0, as there —, the horizontal part shortened, direction kept, to ``f_z tan(max_tilt)``), returned as
     the unit vector ``f/|f|`` in W and the collective specific thrust ``|f|`` (m/s²) instead of ZYX angles.
     """
-    fx = a_des_W[0]
-    fy = a_des_W[1]
-    fz = max(a_des_W[2] + GRAVITY, fz_min)
-    h = math.sqrt(fx * fx + fy * fy)
-    h_max = fz * math.tan(max_tilt)
-    if h > h_max:
-        fx *= h_max / h
-        fy *= h_max / h
-    f = math.sqrt(fx * fx + fy * fy + fz * fz)
+    fx, fy, fz, f = limited_specific_force(a_des_W, max_tilt, fz_min)
     return fx / f, fy / f, fz / f, f
 
 
