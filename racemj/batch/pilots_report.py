@@ -28,6 +28,10 @@ REASON_SHARE = 0.2
 """Share of a leg's time at full throttle / in the ESC limit / with the mixer saturated that names the reason, –."""
 
 
+LIMIT_OVER_OPTIMAL_GOAL = 0.15
+"""How much longer than the optimal pilot's lap the limit pilot's may be, as a share (issue 20's goal), –."""
+
+
 def _stats(vals: list[float]) -> tuple[float, float, int]:
     v = [x for x in vals if x is not None and math.isfinite(x)]
     if not v:
@@ -136,6 +140,31 @@ def _fig_lap_vs_limits(per_pilot_means: dict, lim: dict, path: Path) -> None:
     plt.close(fig)
 
 
+def limit_over_optimal(laps: dict, frames: list[str], tracks: list[str]) -> tuple[list[list[str]], list[float]]:
+    """The limit pilot's mean lap over the optimal pilot's for every frame × track both completed.
+
+    Args:
+        laps: ``(airframe, track, pilot) → (mean lap s, std s, completed seeds)`` (:func:`_stats`).
+
+    Returns:
+        Table rows ``[airframe, ratio per track ("—" where not both completed)]`` for the frames with at least one
+        ratio, and every ratio, –.
+    """
+    rows, ratios = [], []
+    for a in frames:
+        row = [a]
+        for t in tracks:
+            lim, opt = laps.get((a, t, "limit")), laps.get((a, t, "optimal"))
+            if lim is None or opt is None or not (lim[2] and opt[2]):
+                row.append("—")
+                continue
+            ratios.append(lim[0] / opt[0])
+            row.append(f"{ratios[-1]:.2f}")
+        if any(c != "—" for c in row[1:]):
+            rows.append(row)
+    return rows, ratios
+
+
 def pilot_sections(sweep: Path, rows: list[dict], frames: list[str], tracks: list[str]) -> list[str]:
     """Markdown lines of the pilot comparison (empty if the sweep flew one pilot only); writes its tables and figures."""
     from .report import _claims, _f, _fig_heatmap, _md_table, _ok, _spearman, _summary, _trace, _write_csv, per_frame_means
@@ -148,9 +177,10 @@ def pilot_sections(sweep: Path, rows: list[dict], frames: list[str], tracks: lis
     seeds = max(len(v) for v in groups.values())
     md = ["", "## Each airframe at its own limit: paper, limit and optimal pilots", "",
           "The **optimal** pilot tracks a time-optimal plan of the airframe (`racemj.guidance.tracking`, planned at "
-          "90 % thrust with a gate margin of the drone's radius + pole + 0.2 m); its reference lap is the plan's lap "
-          "(`optimal_lap_s`). The **limit** pilot is the paper's nose-at-target pilot with every limit derived from "
-          "the airframe (`racemj.guidance.limit`). The **paper** pilot is the paper's (Tables 12–14 above). "
+          "90 % thrust, the drone's radius + 0.2 m clear of every pole and bar, above the 0.5 m floor, thrust and "
+          "body rates held between nodes); its reference lap is the plan's lap (`optimal_lap_s`). The **limit** pilot "
+          "is the paper's nose-at-target pilot with every limit derived from the airframe's envelope, no plan "
+          "(`racemj.guidance.limit`). The **paper** pilot is the paper's (Tables 12–14 above). "
           + (f"Each cell: mean ± standard deviation over the completed seeds (completed/flown)." if seeds > 1 else
              "One run per cell (seed 0).")]
     long_rows = []
@@ -212,6 +242,16 @@ def pilot_sections(sweep: Path, rows: list[dict], frames: list[str], tracks: lis
                           "worst max error m", "mean current A"], t_rows)]
         _write_csv(sweep / "tables" / "optimal_tracking.csv", ["track", "completed", "ratio_min", "ratio_max",
                                                                "rms_max_m", "err_max_m", "mean_current_a"], t_rows)
+
+    # the limit pilot against the optimal pilot, cell by cell (issue 20's goal: within LIMIT_OVER_OPTIMAL_GOAL)
+    r_rows, ratios = limit_over_optimal({k: v["lap"] for k, v in stats.items()}, frames, tracks)
+    if ratios:
+        within = sum(r <= 1.0 + LIMIT_OVER_OPTIMAL_GOAL for r in ratios)
+        md += ["", "### Limit pilot's lap over the optimal pilot's", "",
+               f"{len(ratios)} cells flown by both: {min(ratios):.2f}–{max(ratios):.2f}; {within} within the goal of "
+               f"{100 * LIMIT_OVER_OPTIMAL_GOAL:.0f} % (the limit pilot flies without a plan).", "",
+               _md_table(["airframe", *tracks], r_rows)]
+        _write_csv(sweep / "tables" / "limit_over_optimal.csv", ["airframe", *tracks], r_rows)
 
     # spread between frames under each pilot
     sp_rows = []
