@@ -353,11 +353,24 @@ def cost_stats(records) -> dict:
     return out
 
 
+def _shown_path(source) -> str:
+    """A problem file as the report names it: a file shipped in the package relative to it (``racemj/...``), so the
+    report does not carry the machine's folders; any other as given."""
+    from pathlib import Path
+
+    from ..paths import PACKAGE_DIR
+
+    try:
+        return str(Path(source).resolve().relative_to(PACKAGE_DIR.parent))
+    except (ValueError, OSError):
+        return str(source)
+
+
 def report_text(result, summary, front_rows, knee, utopia, seed_table, best_seed) -> str:
     problem = result.problem
     objs = list(problem.objectives)
     lines = [f"# racemj optimize: {problem.name} (seed {result.seed})", ""]
-    lines += [f"Problem file `{problem.source}`; objectives (all minimised): " +
+    lines += [f"Problem file `{_shown_path(problem.source)}`; objectives (all minimised): " +
               ", ".join(f"{o} — {OBJECTIVES[o]}" for o in objs) + f"; lap time is the {problem.lap_time_mode} over the "
               f"tracks {', '.join(problem.tracks)} ({problem.laps} lap(s) each), pilot `{summary['pilot']}`.", ""]
     c = summary["cost_per_candidate_s"]

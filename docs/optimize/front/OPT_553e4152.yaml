@@ -1,0 +1,22 @@
+# OPT_553e4152: a Pareto-front design from `racemj optimize` (candidate 2b395226731df755).
+# Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_553e4152.yaml TRACK --gains docs/optimize/gains/OPT_553e4152.yaml --pilot limit
+# (without --gains, racemj designs full gains for it on first use, which fly a little differently).
+# Objectives when optimised: lap_time_mean_s 10.52, lap_time_worst_s 13.4, energy_per_lap_wh 1.768, mass_kg 0.5288, peak_current_a 45, effort_v 12.07
+name: OPT_553e4152
+shape: SY
+wheelbase_front_mm: 228.4
+wheelbase_rear_mm: 275.0
+alpha_deg: 90.0
+beta_deg: 90.0
+frame: {arm_width_mm: 8.5, arm_thickness_mm: 3.3}
+components:
+  propeller: {mass_g: 3.267}
+  battery:
+    mass_g: 201.78
+    size_mm: [78.64, 35.39, 35.39]
+    position_mm: [0.0, 0.0, 46.345]
+propulsion:
+  motor: {kv_rpm_per_v: 2440.0, resistance_ohm: 0.122326, inductance_uh: 16.3829, no_load_current_a: 1.818}
+  propeller: {diameter_in: 4.41, pitch_in: 4.123}
+  battery: {cells: 6, capacity_mah: 1140.0, internal_resistance_ohm: 0.071053}

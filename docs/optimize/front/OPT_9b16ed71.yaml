@@ -1,0 +1,22 @@
+# OPT_9b16ed71: a Pareto-front design from `racemj optimize` (candidate cc24a032e334a4d0).
+# Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_9b16ed71.yaml TRACK --gains docs/optimize/gains/OPT_9b16ed71.yaml --pilot limit
+# (without --gains, racemj designs full gains for it on first use, which fly a little differently).
+# Objectives when optimised: lap_time_mean_s 10.79, lap_time_worst_s 13.61, energy_per_lap_wh 1.478, mass_kg 0.4985, peak_current_a 43.75, effort_v 12.28
+name: OPT_9b16ed71
+shape: HS
+wheelbase_front_mm: 248.4
+wheelbase_rear_mm: 249.7
+alpha_deg: 72.7
+beta_deg: 90.0
+frame: {arm_width_mm: 8.5, arm_thickness_mm: 3.9}
+components:
+  propeller: {mass_g: 4.387}
+  battery:
+    mass_g: 162.84
+    size_mm: [73.22, 32.95, 32.95]
+    position_mm: [0.0, 0.0, 45.425]
+propulsion:
+  motor: {kv_rpm_per_v: 1980.0, resistance_ohm: 0.185767, inductance_uh: 24.8795, no_load_current_a: 1.4753}
+  propeller: {diameter_in: 5.11, pitch_in: 3.909}
+  battery: {cells: 6, capacity_mah: 920.0, internal_resistance_ohm: 0.088043}
