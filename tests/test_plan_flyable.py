@@ -16,6 +16,7 @@ Tolerances are the planner's stated between-node tolerances (:mod:`racemj.planni
 
 from __future__ import annotations
 
+import json
 import math
 import time
 
@@ -246,6 +247,18 @@ def _cli(tmp_path, monkeypatch, capsys, *flags):
     assert "flying lap (gate 1 -> gate 1" in out and "standing start to the last gate (start -> gate 3)" in out
     assert out.count("check (respected") == 2 and "min z" in out and "rates" in out and "gate passage" in out
     return [line.strip() for line in out.splitlines() if line.strip().startswith("convergence:")]
+
+
+def test_cli_plans_one_segment_when_asked(tmp_path, monkeypatch, capsys):
+    import yaml
+
+    monkeypatch.setenv("RACEMJ_CACHE_DIR", str(tmp_path / "cache"))
+    path = tmp_path / "open.yaml"
+    path.write_text(yaml.safe_dump(OPEN))
+    assert main(["optimal", "SY250", str(path), "--nodes", "4", "--segment", "standing", "--no-convergence",
+                 "--json"]) == 0
+    s = json.loads(capsys.readouterr().out)
+    assert s["segment"] == "standing" and "standing_start" not in s and len(s["leg_times_s"]) == 3 and s["all_ok"]
 
 
 def test_cli_prints_both_segments(tmp_path, monkeypatch, capsys):

@@ -93,31 +93,34 @@ def cmd_optimal(args) -> int:
     settings = PlannerSettings(nodes=nodes, min_altitude=floor, clearance=clearance, gate_spheres=spheres,
                                obstacles=spheres is None)
     cache = not args.no_cache
-    flying = plan_lap(model, track, laps=laps, settings=settings, use_cache=cache)
-    standing = plan_standing_start(model, track, settings=settings, use_cache=cache)
-    conv = {}
-    for name, r in (("flying", flying), ("standing", standing)):
-        conv[name] = None if args.no_convergence else node_convergence(model, track, r, settings, use_cache=cache)
-    s = dict(flying.summary)
-    s["from_cache"] = flying.from_cache
-    s["convergence"] = conv["flying"]
-    st = dict(standing.summary)
-    st["from_cache"] = standing.from_cache
-    st["convergence"] = conv["standing"]
-    s["standing_start"] = st
-    ok = bool(s["ok"] and st["ok"])
+    segments = ("flying", "standing") if args.segment == "both" else (args.segment,)
+    results, parts = {}, {}
+    for name in segments:
+        r = (plan_lap(model, track, laps=laps, settings=settings, use_cache=cache) if name == "flying"
+             else plan_standing_start(model, track, settings=settings, use_cache=cache))
+        part = dict(r.summary)
+        part["from_cache"] = r.from_cache
+        part["convergence"] = (None if args.no_convergence
+                               else node_convergence(model, track, r, settings, use_cache=cache))
+        results[name], parts[name] = r, part
+    # the flying lap's summary at the top (as before), the standing start under "standing_start"
+    s = dict(parts[segments[0]])
+    if "standing" in parts and segments[0] != "standing":
+        s["standing_start"] = parts["standing"]
+    ok = all(p["ok"] for p in parts.values())
     s["all_ok"] = ok
     if out is not None:
         from ..planning.plot import plot_plan_top_view
         from ..planning.trajectory import write_summary, write_trajectory
 
         stem = f"{model.name}-{track.name}-optimal"
-        s["files"] = {"trajectory": str(write_trajectory(out / f"{stem}.npz", flying.trajectory)),
-                      "top_view": str(plot_plan_top_view(track, flying.trajectory, out / f"{stem}.png")),
-                      "standing_trajectory": str(write_trajectory(out / f"{stem}-standing.npz", standing.trajectory)),
-                      "standing_top_view": str(plot_plan_top_view(track, standing.trajectory,
-                                                                  out / f"{stem}-standing.png")),
-                      "summary": str(out / f"{stem}.json")}
+        s["files"] = {}
+        for name, r in results.items():
+            tail = "" if name == "flying" else "-standing"
+            prefix = "" if name == "flying" else "standing_"
+            s["files"][prefix + "trajectory"] = str(write_trajectory(out / f"{stem}{tail}.npz", r.trajectory))
+            s["files"][prefix + "top_view"] = str(plot_plan_top_view(track, r.trajectory, out / f"{stem}{tail}.png"))
+        s["files"]["summary"] = str(out / f"{stem}.json")
         write_summary(out / f"{stem}.json", s)
     if args.json:
         print(json.dumps(s, indent=2))
@@ -129,11 +132,11 @@ def cmd_optimal(args) -> int:
             where = (f"through the gate openings, {s['clearance_m']:.2f} m beyond the drone's {s['radius_m']:.3f} m "
                      f"radius from {s['obstacles']} poles and bars")
         print(f"{s['airframe']} on {s['track']}: {floor_txt}, {where}")
-        _print_segment(f"flying lap (gate 1 -> gate 1, lap {s['laps']} of {s['laps']})", s, flying.from_cache,
-                       conv["flying"])
         n = track.n_waypoints
-        _print_segment(f"standing start to the last gate (start -> gate {n})", st, standing.from_cache,
-                       conv["standing"])
+        for name, part in parts.items():
+            title = (f"flying lap (gate 1 -> gate 1, lap {part['laps']} of {part['laps']})" if name == "flying"
+                     else f"standing start to the last gate (start -> gate {n})")
+            _print_segment(title, part, part["from_cache"], part["convergence"])
         if out is not None:
             print("wrote " + ", ".join(s["files"].values()))
     return 0 if ok else 1
@@ -159,6 +162,8 @@ def register(subparsers) -> None:
                    "gate pole and bar, m (default 0.1)")
     p.add_argument("--gate-spheres", default=None, metavar="R", help="pass within R m of every gate centre instead "
                    "of through the openings, with no poles or bars (the published Split-S benchmark: 0.3)")
+    p.add_argument("--segment", choices=("both", "flying", "standing"), default="both",
+                   help="which runs to plan: the flying lap, the standing start to the last gate, or both (default)")
     p.add_argument("--no-convergence", action="store_true", help="skip the re-solves with twice the nodes")
     p.add_argument("--out", default=None, metavar="DIR", help="write the trajectories (.npz), summary (.json), top "
                    "views (.png)")
