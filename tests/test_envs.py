@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import re
 import warnings
 from pathlib import Path
@@ -204,6 +205,14 @@ def test_acro_replay_of_recorded_square_sticks():
     # open loop, the sticks' lap stays within 5 % of the closed-loop lap they were recorded from, gate by gate
     assert r.lap_times_s[0] == pytest.approx(pilot.lap_time_s, rel=0.05)
     np.testing.assert_allclose(r.pass_times_s, pilot.pass_times_s, atol=0.05 * pilot.lap_time_s)
+    # the kernel measures effort and thrust by leg under the pilot only: the sticks' legs say "not measured" (NaN,
+    # printed as —, null in JSON), never the ±inf their extremes start from; the pilot's are all measured
+    assert all(math.isnan(x) for s in r.segments for x in (s.effort_v_min, s.effort_v_max, *s.thrust_dev_n_max))
+    assert all(math.isfinite(x) for s in pilot.segments for x in (s.effort_v_min, s.effort_v_max, *s.thrust_dev_n_min))
+    from racemj.cli.fly import format_result
+
+    table = format_result(r)
+    assert "inf" not in table and "nan" not in table and "—" in table
 
 
 @pytest.mark.parametrize("content, expect", [

@@ -43,8 +43,11 @@ def format_result(result) -> str:
             if len(p) == n + 1 and all(x is not None and math.isfinite(x) for x in p):
                 rows.append([str(k + 1)] + [f"{b - a:.3f}" for a, b in zip(p, p[1:])] + [f"{laps[k]:.3f}"])
         lines.append(_table(rows, ["lap"] + [f"{s.from_wp}→{s.to_wp} s" for s in r.segments] + ["lap s"]))
-    rows = [[f"{s.from_wp}→{s.to_wp}", f"{s.split_s:.3f}", f"{s.effort_v_min:+.2f}", f"{s.effort_v_max:+.2f}",
-             " ".join(f"{x:+.2f}" for x in s.thrust_dev_n_max), " ".join(f"{x:+.2f}" for x in s.thrust_dev_n_min)]
+    def v(x: float, fmt: str) -> str:  # a leg not flown (or not timed by leg) was not measured
+        return format(x, fmt) if math.isfinite(x) else "—"
+
+    rows = [[f"{s.from_wp}→{s.to_wp}", v(s.split_s, ".3f"), v(s.effort_v_min, "+.2f"), v(s.effort_v_max, "+.2f"),
+             " ".join(v(x, "+.2f") for x in s.thrust_dev_n_max), " ".join(v(x, "+.2f") for x in s.thrust_dev_n_min)]
             for s in r.segments]
     if many:
         lines.append("per segment: split of lap 1; effort and thrust over all laps")

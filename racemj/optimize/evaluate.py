@@ -163,7 +163,8 @@ def evaluate_vehicle(data: dict, config: dict) -> dict:
         track = load_track(ref).with_laps(config["laps"])
         pilot, gains = pilot_and_gains(config["pilot"], vehicle, fg.gains, track)  # the limit pilot's tilt limit
         r = fly(vehicle, track, gains=gains, pilot=pilot).result
-        effort = max((max(abs(s.effort_v_min), abs(s.effort_v_max)) for s in r.segments), default=math.nan)
+        effort = max((max(abs(s.effort_v_min), abs(s.effort_v_max)) for s in r.segments
+                      if math.isfinite(s.effort_v_min)), default=math.nan)  # legs flown (NaN: not reached)
         flights[ref] = {"track": track.name, "status": r.status.name.lower(), "lap_time_s": r.lap_time_s,
                         "lap_times_s": list(r.lap_times_s), "sim_time_s": r.sim_time_s, "energy_wh": r.energy_wh,
                         "energy_per_lap_wh": r.energy_wh / config["laps"], "peak_current_a": r.peak_current_a,

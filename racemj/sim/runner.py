@@ -216,11 +216,14 @@ def summarize(sim: Simulator, track: Track, status: ExitStatus) -> EpisodeResult
         # leg k → k+1 (1-based) is flown with target index k+1 (0-based, mod n): that row holds its metrics
         seg = sim.seg[(k + 1) % n]
         split = splits[k] if k < len(splits) else math.nan
+        # a leg never flown under the pilot (a crash before it, or sticks, which the kernel does not time by leg)
+        # has no samples: its extremes are still the ±inf they start from, and are reported as NaN (not measured)
+        flown = float(seg["effort_min"]) <= float(seg["effort_max"])
         segments.append(SegmentResult(
             from_wp=k + 1, to_wp=(k + 1) % n + 1, split_s=split,
-            effort_v_min=float(seg["effort_min"]), effort_v_max=float(seg["effort_max"]),
-            thrust_dev_n_max=tuple(float(x) for x in seg["thrust_dev_max"]),
-            thrust_dev_n_min=tuple(float(x) for x in seg["thrust_dev_min"])))
+            effort_v_min=_measured(seg["effort_min"], flown), effort_v_max=_measured(seg["effort_max"], flown),
+            thrust_dev_n_max=tuple(_measured(x, flown) for x in seg["thrust_dev_max"]),
+            thrust_dev_n_min=tuple(_measured(x, flown) for x in seg["thrust_dev_min"])))
     steps = max(int(st["step"]), 1)
     sim_time = int(st["step"]) * sim.dt
     sat_time = float(m["sat_steps"] * sim.dt)
@@ -251,3 +254,8 @@ def summarize(sim: Simulator, track: Track, status: ExitStatus) -> EpisodeResult
         hover_thrust_n=tuple(float(x) for x in sim.hover_thrust), hover_voltage_v=tuple(float(x) for x in sim.hover_voltage),
         warnings=tuple(warnings), extra=extra,
     )
+
+
+def _measured(x, flown: bool) -> float:
+    """A leg's extreme, or NaN for a leg with no samples."""
+    return float(x) if flown else math.nan
