@@ -261,6 +261,7 @@ def test_cli_plans_one_segment_when_asked(tmp_path, monkeypatch, capsys):
     assert s["segment"] == "standing" and "standing_start" not in s and len(s["leg_times_s"]) == 3 and s["all_ok"]
 
 
+@pytest.mark.slow  # two plans (14 s); the fast suite checks the CLI on one segment above
 def test_cli_prints_both_segments(tmp_path, monkeypatch, capsys):
     conv = _cli(tmp_path, monkeypatch, capsys, "--no-convergence")
     assert conv == ["convergence: not checked (--no-convergence)"] * 2
