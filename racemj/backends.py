@@ -5,8 +5,8 @@ outcome)`` as it arrives (completion order), in the driver process, so the calle
 Three ways, one behaviour:
 
 * ``local`` with ``jobs == 1`` — in this process;
-* ``local`` — a pool of ``jobs`` ``spawn``-ed worker processes (no fork after numba/tqdm threads), started
-  as needed and kept until :meth:`Backend.close`, each flying many jobs;
+* ``local`` — a pool of ``jobs`` worker processes, each a fresh interpreter (no fork after numba/tqdm threads)
+  started as needed and kept until :meth:`Backend.close`, each flying many jobs;
 * ``ray`` — Ray tasks of 1 CPU on ``ray.init(address=...)``; without an address (nor ``RAY_ADDRESS``) a
   local Ray instance of ``jobs`` CPUs. A Ray the caller initialised is used and left running.
 
@@ -18,10 +18,14 @@ node) has the job started once more; if it dies again the job is handed to ``don
 what ``done`` stored stays, the jobs in flight are lost, and a rerun of the caller does only those.
 
 Workers ignore SIGINT (:func:`worker_init`): a Ctrl-C at the terminal reaches the whole process group, and
-it is the driver's to handle. Callers pass module-level functions (picklable by reference) and picklable
-items. This module imports nothing but :mod:`racemj.errors`: it sits below every layer, so ``batch`` and
-``optimize`` both use it without a circle, and a worker starts in well under a second before its first job
-imports what it needs.
+it is the driver's to handle. Workers die with their driver, even one killed by SIGKILL: on Linux each asks the
+kernel for SIGKILL when its parent dies (``prctl(PR_SET_PDEATHSIG)``), and everywhere a watchdog thread exits
+the worker once its parent is gone. A worker whose driver has gone (its pipe closed) exits quietly, never with
+a traceback. A pool worker is a plain ``subprocess`` with one socket to the driver — not a ``multiprocessing``
+process, whose start would also leave a ``resource_tracker`` process behind a killed driver. Callers pass
+module-level functions (picklable by reference) and picklable items. This module imports nothing but
+:mod:`racemj.errors`: it sits below every layer, so ``batch`` and ``optimize`` both use it without a circle, and
+a worker starts in well under a second before its first job imports what it needs.
 """
 
 from __future__ import annotations
@@ -30,7 +34,10 @@ import numbers
 import os
 import pickle
 import signal
+import subprocess
+import sys
 import threading
+import time
 from collections import deque
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -40,6 +47,9 @@ from .errors import RacemjError
 
 KINDS = ("local", "ray")
 STOP_TIMEOUT_S = 5.0  # how long a stopping worker may take before it is killed, s
+WATCHDOG_S = 0.5  # how often a worker looks whether its driver is still there, s
+WORKER_MARK = "racemj-worker"  # in every pool worker's command line (so a census can find them)
+RAY_MISSING = "--backend ray needs Ray: pip install -c constraints.txt -e '.[cluster]'"
 
 
 @dataclass(frozen=True)
@@ -67,6 +77,11 @@ class BackendOptions:
             if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < low:
                 raise RacemjError(f"{flag} = {value!r}: an integer ≥ {low}")
             object.__setattr__(self, name, int(value))  # a numpy integer becomes a plain one
+        if self.kind == "ray":
+            import importlib.util
+
+            if importlib.util.find_spec("ray") is None:  # said before any work, not at the first job
+                raise RacemjError(RAY_MISSING)
 
 
 @dataclass(frozen=True)
@@ -186,26 +201,111 @@ class Backend:
 
 def _worker_main(conn) -> None:
     """A pool worker: say it is ready, then read ``(fn, item)`` and send back :func:`_attempt`'s pair, until told
-    to stop (None or EOF)."""
+    to stop (None or EOF). A pipe that breaks under it (the driver is gone or stopping) ends it quietly."""
     worker_init()
-    conn.send(("ready", os.getpid()))
-    while True:
-        try:
+    try:
+        conn.send(("ready", os.getpid()))
+        while True:
             data = conn.recv_bytes()
-        except (EOFError, OSError):  # the driver is gone
-            return
+            try:
+                msg = pickle.loads(data)
+            except Exception as exc:  # e.g. fn not importable here: the job's failure, not the worker's
+                conn.send(("raised", f"cannot load the job in the worker: {_describe(exc)}"))
+                continue
+            if msg is None:
+                return
+            out = _attempt(*msg)
+            try:
+                conn.send(out)
+            except (pickle.PicklingError, TypeError, AttributeError) as exc:  # nothing was sent: say why instead
+                conn.send(("raised", f"cannot send the result back: {_describe(exc)}"))
+    except (EOFError, OSError):  # the driver closed the pipe (gone, or stopping the pool): nothing to report
+        return
+
+
+def _die_with_parent(parent: int, pdeathsig: bool) -> None:
+    """Make this worker end when process ``parent`` (the driver that started it) does, however it ends.
+
+    ``pdeathsig``: also ask Linux for SIGKILL at the parent's death — only for a worker started from the driver's
+    main thread, since the kernel sends it when the starting *thread* ends."""
+    if pdeathsig and sys.platform.startswith("linux"):
+        import ctypes
+
         try:
-            msg = pickle.loads(data)
-        except Exception as exc:  # e.g. fn not importable here: the job's failure, not the worker's
-            conn.send(("raised", f"cannot load the job in the worker: {_describe(exc)}"))
-            continue
-        if msg is None:
-            return
-        out = _attempt(*msg)
+            libc = ctypes.CDLL(None, use_errno=True)
+            PR_SET_PDEATHSIG = 1
+            libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+        except (OSError, AttributeError):  # no prctl: the watchdog below still ends it
+            pass
+    if os.getppid() != parent:  # the driver died before the request above took hold
+        os._exit(0)
+
+    def watch() -> None:  # where there is no parent-death signal (and as a second guard where there is)
+        while os.getppid() == parent:
+            time.sleep(WATCHDOG_S)
+        os._exit(0)
+
+    threading.Thread(target=watch, name="racemj-watchdog", daemon=True).start()
+
+
+def worker_entry(fd: int, parent: int, pdeathsig: bool = True) -> None:
+    """The start of a pool worker process (``python -c … racemj-worker FD PARENT PATH MAIN``): tie its life to the
+    driver's, then serve jobs on the socket ``fd``."""
+    from multiprocessing.connection import Connection
+
+    _die_with_parent(parent, pdeathsig)
+    _worker_main(Connection(fd))
+
+
+# the worker's command: the driver's import path first (as multiprocessing's spawn does), then the entry
+_WORKER_CODE = ("import sys, json; sys.path[:] = json.loads(sys.argv[4]); from racemj.backends import worker_entry; "
+                "worker_entry(int(sys.argv[2]), int(sys.argv[3]), sys.argv[5] == '1')")
+
+
+class _Process:
+    """A pool worker process (a :class:`subprocess.Popen`) with the few calls the pool uses."""
+
+    def __init__(self, popen: subprocess.Popen) -> None:
+        self.popen = popen
+        self.pid = popen.pid
+
+    def is_alive(self) -> bool:
+        return self.popen.poll() is None
+
+    @property
+    def exitcode(self) -> int | None:
+        return self.popen.poll()  # negative: killed by that signal, as multiprocessing reports it
+
+    def join(self, timeout: float | None = None) -> None:
         try:
-            conn.send(out)
-        except (pickle.PicklingError, TypeError, AttributeError) as exc:  # nothing was sent: say why instead
-            conn.send(("raised", f"cannot send the result back: {_describe(exc)}"))
+            self.popen.wait(timeout)
+        except subprocess.TimeoutExpired:
+            pass
+
+    def terminate(self) -> None:
+        if self.is_alive():
+            self.popen.terminate()
+
+    def kill(self) -> None:
+        if self.is_alive():
+            self.popen.kill()
+
+
+def _start_worker() -> tuple[_Process, Any]:
+    """A new pool worker and the driver's end of its socket."""
+    import json
+    from multiprocessing import Pipe
+
+    here, there = Pipe()  # a socket pair: no semaphore, no resource tracker
+    main = threading.current_thread() is threading.main_thread()
+    argv = [sys.executable, "-c", _WORKER_CODE, WORKER_MARK, str(there.fileno()), str(os.getpid()),
+            json.dumps(sys.path), "1" if main else "0"]
+    try:
+        with _sigint_blocked():
+            popen = subprocess.Popen(argv, stdin=subprocess.DEVNULL, pass_fds=(there.fileno(),))
+    finally:
+        there.close()
+    return _Process(popen), here
 
 
 @contextmanager
@@ -257,14 +357,7 @@ class _Pool:
                 if w.process.is_alive():
                     return w
                 self._drop(w)
-        import multiprocessing as mp
-
-        ctx = mp.get_context("spawn")
-        here, there = ctx.Pipe()
-        process = ctx.Process(target=_worker_main, args=(there,), name="racemj-worker", daemon=True)
-        with _sigint_blocked():
-            process.start()
-        there.close()
+        process, here = _start_worker()
         w = _Worker(process, here)
         self.workers.append(w)
         return w
@@ -281,10 +374,10 @@ class _Pool:
         from multiprocessing.connection import wait
 
         busy = [w for w in self.workers if w.task is not None]
-        ready = set(wait([w.conn for w in busy] + [w.process.sentinel for w in busy]))
+        ready = set(wait([w.conn for w in busy]))  # a dead worker's socket reads as EOF: readable
         out = []
         for w in busy:
-            if w.conn not in ready and w.process.sentinel not in ready:
+            if w.conn not in ready:
                 continue
             i, got = w.task, self._read(w)
             if got is None:
@@ -355,7 +448,7 @@ class _RayTasks:
         try:
             import ray
         except ImportError:
-            raise RacemjError("--backend ray needs Ray: pip install -c constraints.txt -e '.[cluster]'") from None
+            raise RacemjError(RAY_MISSING) from None
         self.ray = ray
         self.started = not ray.is_initialized()
         if self.started:
@@ -411,4 +504,4 @@ class _RayTasks:
         self.started = False
 
 
-__all__ = ["Backend", "BackendOptions", "JobFailed", "KINDS", "worker_init"]
+__all__ = ["Backend", "BackendOptions", "JobFailed", "KINDS", "WORKER_MARK", "worker_entry", "worker_init"]

@@ -17,7 +17,8 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from .airframe.spec import AirframeSpec, airframe_from_dict, seed_airframe_names, seed_airframe_path
-from .errors import RacemjError
+from .conventions import INCH, MM
+from .errors import RacemjError, config_error
 from .physics.params import DragParams, PropulsionParams, propulsion_from_dict
 from .yamlio import load_yaml
 
@@ -28,12 +29,25 @@ class Vehicle:
 
     ``drag_derived``: True when the body-drag areas were derived from the frame (the file gave no
     ``propulsion.drag.cda_m2``), False when they are the file's.
+
+    The propeller diameter has one owner, ``propulsion.propeller.diameter_in``: the airframe's
+    ``airframe.prop.diameter`` (its mass, geometry and drag) is a copy of it, and a vehicle whose two disagree
+    is refused.
     """
 
     airframe: AirframeSpec
     propulsion: PropulsionParams
     source: Path | None = None
     drag_derived: bool = False
+
+    def __post_init__(self) -> None:
+        owner, copy = self.propulsion.propeller.diameter, self.airframe.prop.diameter
+        if copy != owner:
+            raise config_error(self.source, "propulsion.propeller.diameter_in", round(owner / INCH, 4),
+                               f"the airframe's propeller (airframe.prop.diameter) is {copy / INCH:g} in "
+                               f"({copy / MM:g} mm), the propulsion's {owner / INCH:g} in ({owner / MM:g} mm): one "
+                               "diameter per vehicle, propulsion.propeller.diameter_in (the airframe takes it from "
+                               "there)")
 
     @property
     def name(self) -> str:
@@ -74,6 +88,19 @@ def check_user_name(vehicle: Vehicle, flag: str, *, force: bool = False) -> None
                           f"airframe its own name (the seed names are {', '.join(seed_airframe_names())})")
 
 
+def _refuse_second_diameter(data: dict, diameter: float) -> None:
+    """A ``components.propeller.diameter*`` key would be a second owner of the propeller diameter: refused,
+    naming both values (the owner is ``propulsion.propeller.diameter_in``, ``diameter`` m)."""
+    prop = (data.get("components") or {}).get("propeller") if isinstance(data.get("components"), dict) else None
+    if not isinstance(prop, dict):
+        return
+    for key, value in prop.items():
+        if isinstance(key, str) and key.startswith("diameter"):
+            raise config_error(None, f"components.propeller.{key}", value,
+                               f"the propeller diameter is propulsion.propeller.diameter_in = {diameter / INCH:g} in "
+                               f"({diameter / MM:g} mm), its one owner: remove this key or set that one")
+
+
 def vehicle_from_dict(data: dict, source) -> Vehicle:
     """Split a vehicle mapping into its airframe and ``propulsion`` parts and validate both.
 
@@ -86,8 +113,9 @@ def vehicle_from_dict(data: dict, source) -> Vehicle:
     prop_data = data.pop("propulsion", None) or {}
     try:
         if not isinstance(prop_data, dict):
-            raise RacemjError(f"propulsion = {prop_data!r}: a mapping of motor/propeller/esc/battery/drag sections")
+            raise config_error(None, "propulsion", prop_data, "a mapping of motor/propeller/esc/battery/drag sections")
         propulsion = propulsion_from_dict(prop_data, None)
+        _refuse_second_diameter(data, propulsion.propeller.diameter)
         airframe = airframe_from_dict(data, None, propulsion.propeller.diameter)
         drag = prop_data.get("drag")
         derived = not (isinstance(drag, dict) and "cda_m2" in drag)

@@ -1,8 +1,15 @@
-"""Strict, safe YAML reading: unknown keys, wrong types and bad numbers name file and key."""
+"""Strict, safe YAML reading: unknown keys, wrong types and bad numbers name file and key.
+
+Every YAML file racemj reads goes through :func:`load_yaml`: at most :data:`MAX_YAML_BYTES`, UTF-8, safe
+tags only, and no anchors or aliases (``&a`` / ``*a``), so the parsed data is never larger than the text
+(a 1.5 kB file of nine nested aliases would otherwise stand for 9⁹ numbers). Names that become parts of paths
+are checked by :func:`check_name`.
+"""
 
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
@@ -11,20 +18,64 @@ import yaml
 
 from .errors import RacemjError, config_error
 
+MAX_YAML_BYTES = 1 << 20
+"""Largest YAML file read, bytes (1 MiB): the shipped ones are under 3 kB."""
+
+NAME_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]{0,63}")
+NAME_RULE = ("a name of letters, digits, '_', '-', '.', '+' (1-64 characters, starting with a letter or digit, "
+             "no '..'; it names files and folders)")
+
+
+def check_name(value: Any, source: Any, key: str = "name") -> str:
+    """Return ``value`` if it is a safe name (:data:`NAME_RE`, no ``..``): every name read from a file that
+    becomes part of a path (model folder, run folder, output file stem) is checked here, where it is parsed,
+    so that ``name: ../../x`` can never write outside the folder it names."""
+    if not isinstance(value, str):
+        raise config_error(source, key, value, "a string: " + NAME_RULE)
+    if not NAME_RE.fullmatch(value) or ".." in value:
+        raise config_error(source, key, value, NAME_RULE)
+    return value
+
+
+class _NoAliasError(yaml.YAMLError):
+    def __init__(self, what: str, mark) -> None:
+        super().__init__(what)
+        self.what, self.mark = what, mark
+
+
+class _Loader(yaml.SafeLoader):
+    """``yaml.SafeLoader`` that refuses anchors and aliases: every node is written out once in the text."""
+
+    def compose_node(self, parent, index):
+        event = self.peek_event()
+        if isinstance(event, yaml.AliasEvent):
+            raise _NoAliasError(f"alias *{event.anchor}", event.start_mark)
+        if getattr(event, "anchor", None) is not None:
+            raise _NoAliasError(f"anchor &{event.anchor}", event.start_mark)
+        return super().compose_node(parent, index)
+
 
 def load_yaml(path: str | Path) -> dict:
-    """Load a YAML mapping with ``yaml.safe_load``; malformed files raise :class:`RacemjError`."""
+    """Load a YAML mapping (safe tags, no anchors/aliases, at most :data:`MAX_YAML_BYTES`); malformed
+    files raise :class:`RacemjError`."""
     path = Path(path)
     if path.is_dir():
         raise RacemjError(f"{path}: is a folder, not a YAML file")
     try:
-        text = path.read_bytes().decode("utf-8")
+        with path.open("rb") as f:
+            raw = f.read(MAX_YAML_BYTES + 1)
+        if len(raw) > MAX_YAML_BYTES:
+            raise RacemjError(f"{path}: larger than {MAX_YAML_BYTES >> 20} MiB; racemj's YAML files are a few kB")
+        text = raw.decode("utf-8")
     except OSError as exc:
         raise RacemjError(f"{path}: cannot read file ({exc.strerror})") from None
     except UnicodeDecodeError as exc:
         raise RacemjError(f"{path}: not a text (UTF-8) YAML file: undecodable byte at offset {exc.start}") from None
     try:
-        data = yaml.safe_load(text)
+        data = yaml.load(text, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
+    except _NoAliasError as exc:
+        raise RacemjError(f"{path}: YAML {exc.what} at line {exc.mark.line + 1}, column {exc.mark.column + 1}: "
+                          "anchors and aliases (&name, *name) are not accepted; write the values out") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""

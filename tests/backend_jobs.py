@@ -50,14 +50,16 @@ def slow_square(item: tuple[int, str, float]) -> tuple[int, int]:
 
 
 def pool_workers() -> set[int]:
-    """Pids of this process's spawned pool workers (not multiprocessing's resource tracker, which lives as long
-    as this process does, nor a session Ray's processes)."""
+    """Pids of this process's pool workers (their command line carries ``racemj.backends.WORKER_MARK``; not a
+    session Ray's processes)."""
     import psutil
+
+    from racemj.backends import WORKER_MARK
 
     pids = set()
     for child in psutil.Process().children():
         try:
-            if "spawn_main" in " ".join(child.cmdline()) and child.status() != psutil.STATUS_ZOMBIE:
+            if WORKER_MARK in child.cmdline() and child.status() != psutil.STATUS_ZOMBIE:
                 pids.add(child.pid)
         except psutil.NoSuchProcess:
             pass

@@ -128,7 +128,12 @@ def _check_sweep(tmp: Path, seed: int) -> None:
 CHECKS = {"render": _check_render, "fly": _check_fly, "sweep": _check_sweep}
 
 
-@pytest.mark.parametrize("command", list(CHECKS))
+FAST_COMMANDS = ("sweep",)
+"""The commands interrupted in the fast suite (render and fly take 20-25 s each there; all in the slow suite)."""
+
+
+@pytest.mark.parametrize("command", [c if c in FAST_COMMANDS else pytest.param(c, marks=pytest.mark.slow)
+                                     for c in CHECKS])
 def test_sigint_leaves_complete_files(command, tmp_path):
     CHECKS[command](tmp_path, seed=0)
 

@@ -265,10 +265,13 @@ def test_check_measures_free_fall_between_nodes():
     assert not c.ok
 
 
+@pytest.mark.slow  # 20 s on the 2-core machine; test_cli_plans_one_segment_when_asked keeps a CLI plan in the fast suite
 def test_cli_json_and_out(tmp_path, monkeypatch, capsys):
     import json
 
     import yaml
+
+    from racemj.io import RUN_MANIFEST  # the run folder's list of what racemj wrote there
 
     monkeypatch.setenv("RACEMJ_CACHE_DIR", str(tmp_path / "cache"))
     track = tmp_path / "tiny.yaml"
@@ -282,6 +285,6 @@ def test_cli_json_and_out(tmp_path, monkeypatch, capsys):
     st = s["standing_start"]
     assert st["segment"] == "standing" and st["leg_labels"] == ["start->1", "1->2", "2->3"] and st["check"]["ok"]
     assert s["convergence"] is None and st["convergence"] is None  # --no-convergence
-    names = sorted(p.name for p in (tmp_path / "out").iterdir())
+    names = sorted(p.name for p in (tmp_path / "out").iterdir() if p.name != RUN_MANIFEST)
     assert names == ["SY250-tiny-optimal-standing.npz", "SY250-tiny-optimal-standing.png", "SY250-tiny-optimal.json",
                      "SY250-tiny-optimal.npz", "SY250-tiny-optimal.png"]

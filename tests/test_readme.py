@@ -25,10 +25,11 @@ from racemj.cli import build_parser, main
 
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
-MY_YAML = "name: MYFRAME\nshape: NSY\nwheelbase_front_mm: 230\nwheelbase_rear_mm: 230\nalpha_deg: 68\nbeta_deg: 68\n"
-USER_FILES = {"my.yaml": MY_YAML}
-"""Files the README's commands name that its reader writes (the sweep example's own airframe file, "``my.yaml``
-with its own ``name:``"), as the README's airframe-file block describes them."""
+SHIPPED_FILES = ("examples/my.yaml",)
+"""Files of the checkout that the README's commands name, by their path from its root (where those commands run):
+the sweep example's own airframe file. The README's examples need nothing their reader has to write first."""
+USER_FILES = {name: (ROOT / name).read_text(encoding="utf-8") for name in SHIPPED_FILES}
+"""What the slow run copies into its fresh working directory, as a checkout has it."""
 
 
 def readme_commands() -> list[list[str]]:
@@ -112,14 +113,29 @@ def test_readme_command_parses(index):
     assert not missing, f"{' '.join(COMMANDS[index])}: names {missing}, which no earlier README command creates"
 
 
-def test_user_files_are_valid_user_airframes(tmp_path):
+def test_user_files_are_valid_user_airframes():
     from racemj.airframe.spec import seed_airframe_names
     from racemj.vehicle import load_vehicle
 
-    for name, text in USER_FILES.items():
-        (tmp_path / name).write_text(text)
-        v = load_vehicle(str(tmp_path / name))
+    readme = README.read_text(encoding="utf-8")
+    for name in SHIPPED_FILES:
+        assert name in readme and (ROOT / name).is_file(), name
+        v = load_vehicle(str(ROOT / name))
         assert not v.is_seed and v.name not in seed_airframe_names()  # "its own name:, not a seed's"
+
+
+def test_readme_commands_write_into_folders_of_their_own():
+    """No two README commands write into one folder (the later would replace the earlier one's outputs); a
+    command's files (``fly --save`` into its run folder) may share its own."""
+    parser = build_parser()
+    folders = []
+    for argv in COMMANDS:
+        outs = _reads_writes(parser.parse_args(argv))[1]
+        folders.append((" ".join(argv), {out.parent if out.suffix else out for out in outs}))
+    for i, (a, fa) in enumerate(folders):
+        for b, fb in folders[i + 1:]:
+            shared = [(x, y) for x in fa for y in fb if x == y or x in y.parents or y in x.parents]
+            assert not shared, f"`racemj {a}` and `racemj {b}` both write into {shared}"
 
 
 # -- running them ---------------------------------------------------------------------------------------------
@@ -285,6 +301,7 @@ def test_readme_command_runs(index, tmp_path_factory, monkeypatch, capsys):
     if index == 0 or not cwd.exists():
         cwd.mkdir(exist_ok=True)
         for name, text in USER_FILES.items():
+            (cwd / name).parent.mkdir(parents=True, exist_ok=True)
             (cwd / name).write_text(text)
         for earlier in COMMANDS[:index]:  # run on its own: what it reads comes first
             assert _run(earlier, cwd, monkeypatch, capsys)[0] in (0, 1)

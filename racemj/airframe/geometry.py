@@ -21,7 +21,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import trimesh
+
+from ..interrupts import deferred_interrupt
+
+with deferred_interrupt():  # trimesh drops a Ctrl-C that lands in its (many) guarded imports of scipy and others
+    import trimesh
 
 from .spec import BELL_START_FRACTION, STATOR_RADIUS_FRACTION, AirframeSpec, Box, Component
 

@@ -21,7 +21,7 @@ import itertools
 import math
 import re
 from collections.abc import Mapping
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -30,7 +30,7 @@ import numpy as np
 from ..conventions import DEG, G, INCH, MM, spin_directions
 from ..errors import RacemjError, config_error
 from ..paths import AIRFRAMES_DIR
-from ..yamlio import check_keys, load_yaml, number, vector
+from ..yamlio import check_keys, check_name, load_yaml, number, vector
 
 # --------------------------------------------------------------------------------------------
 # Defaults, each with its source.
@@ -374,10 +374,6 @@ class AirframeSpec:
                        max(f.top_plate_top_z, f.arm_top_z + m.height)])
         return lo, hi
 
-    def with_prop_diameter(self, diameter: float) -> AirframeSpec:
-        """A copy with another propeller diameter (m); call :func:`validate_airframe` on it."""
-        return replace(self, prop=replace(self.prop, diameter=diameter))
-
 
 # --------------------------------------------------------------------------------------------
 # Validation (one place)
@@ -402,9 +398,7 @@ def validate_airframe(spec: AirframeSpec, source: str | Path | None = None) -> A
     component's solid centre inside the frame's bounding box grown by :data:`COMPONENT_MARGIN`.
     Returns ``spec`` unchanged.
     """
-    if not isinstance(spec.name, str) or not _NAME_RE.match(spec.name):
-        raise config_error(source, "name", spec.name, "a name of letters, digits, '_', '-', '.' "
-                           "starting with a letter or digit (it names the model folder)")
+    check_name(spec.name, source)  # it names the model folder models/<NAME>/
     if spec.shape not in SHAPES:
         raise config_error(source, "shape", spec.shape, "one of " + "; ".join(f"{k} {v}" for k, v in SHAPES.items()))
     for key, val in (("alpha_deg", spec.alpha), ("beta_deg", spec.beta)):

@@ -325,7 +325,7 @@ def compute_run(spec: RunSpec) -> tuple[str, Episode | dict]:
         if gains is None:  # the designed gains; a user airframe's are designed on first use (cached per user)
             from ..analysis.autogains import ensure_gains
 
-            gains = ensure_gains(vehicle, quiet=True)
+            gains = ensure_gains(vehicle, quiet=True, report=False)  # the driver has said it (_announce_designs)
         if spec.pilot and spec.pilot == spec.pilot_hash:  # a named pilot (limit, optimal)
             from ..guidance.select import resolve_pilot
 
@@ -526,6 +526,39 @@ class SweepResult:
         return self.out_dir / "results.parquet"
 
 
+def _designs_gains(spec: RunSpec) -> bool:
+    """True when ``spec`` flies a user airframe with its own (first-use, cached) gains."""
+    return not spec.gains and spec.airframe not in seed_airframe_names()
+
+
+def cache_dirs(runs: Sequence[RunSpec]) -> list[tuple[Path, str]]:
+    """The per-user cache folders ``runs`` may write (designed gains, planned runs), with the flag naming them."""
+    from ..cache import cache_flag
+    from ..planning.cache import cache_dir as plan_cache_dir
+    from ..sim.models import user_gains_dir
+
+    out = []
+    if any(_designs_gains(s) for s in runs):
+        out.append((user_gains_dir(), cache_flag()))
+    if any(s.pilot == "optimal" for s in runs):
+        out.append((plan_cache_dir(), cache_flag()))
+    return out
+
+
+def _announce_designs(todo: Sequence[RunSpec], progress: bool) -> None:
+    """Say once per user airframe that its gains are designed now (the first worker that needs them designs them,
+    under the cache entry's lock; the others wait for it), instead of a silent minute in every worker."""
+    from tqdm import tqdm
+
+    from ..analysis.autogains import DESIGN_NOTICE, needs_design
+    from ..sim.models import user_gains_path
+
+    for airframe in dict.fromkeys(s.airframe for s in todo if _designs_gains(s)):
+        vehicle = _vehicle(airframe)
+        if needs_design(vehicle) and progress:
+            tqdm.write(DESIGN_NOTICE.format(name=vehicle.name, path=user_gains_path(vehicle)), file=sys.stderr)
+
+
 def default_jobs() -> int:
     try:
         return len(os.sched_getaffinity(0))
@@ -555,11 +588,13 @@ def run_sweep(runs: Sequence[RunSpec], out_dir: str | Path, jobs: int | None = N
 
     from ..results import check_output_dir
 
-    BackendOptions(backend)  # a bad --backend is reported before anything is written
+    BackendOptions(backend)  # a bad --backend (or Ray missing) is reported before anything is written
     jobs = default_jobs() if jobs is None else _positive_int(jobs, "--jobs")
     out = check_output_dir(out_dir)
-    from ..io import make_dirs
+    from ..io import make_dirs, preflight, remove_stale_tmp
 
+    preflight(dirs=cache_dirs(runs))  # before the first run: an unwritable cache costs no work
+    remove_stale_tmp(out)  # a table a killed sweep was writing (each run's folder is cleaned before it flies)
     make_dirs(out / "runs", "--out")
     t0 = time.perf_counter()
     summaries: dict[str, dict] = {}
@@ -579,6 +614,7 @@ def run_sweep(runs: Sequence[RunSpec], out_dir: str | Path, jobs: int | None = N
                dynamic_ncols=True)
     for w in warnings:
         tqdm.write(f"racemj: warning: {w}", file=sys.stderr)
+    _announce_designs(todo, progress)
 
     def done(spec: RunSpec, outcome) -> None:
         if isinstance(outcome, JobFailed):  # its worker died twice (or the job could not even start)
@@ -594,7 +630,8 @@ def run_sweep(runs: Sequence[RunSpec], out_dir: str | Path, jobs: int | None = N
     finally:
         bar.close()
         rows = [summary_row(summaries[s.run_id]) for s in runs if s.run_id in summaries]
-        write_table(rows, out)
+        if rows:  # no results file before the first result: a sweep that failed at once leaves none
+            write_table(rows, out)
     failed = [{"run_id": r["run_id"], "status": r["status"], "error": r["error"]} for r in rows
               if r["status"] != "completed"]
     return SweepResult(out_dir=out, rows=rows, computed=len(rows) - skipped, skipped=skipped, failed=failed,

@@ -59,6 +59,46 @@ def _caused_by_interrupt(exc: BaseException) -> bool:
     return False
 
 
+_INTERRUPTED = [False]
+"""Whether a Ctrl-C has reached this command (set by :func:`_unraisable` or by :func:`main`)."""
+_RUNNING = [False]
+_PREVIOUS_HOOK = [sys.__unraisablehook__]
+REDELIVER_S = 0.05
+"""A Ctrl-C swallowed by a C callback is raised again in the main thread this much later (s), out of the callback."""
+
+
+def _redeliver() -> None:
+    import _thread
+    import threading
+
+    def interrupt() -> None:
+        # Python's own flag, not a real signal: one that came as the interpreter exits (its handler reset to the
+        # default) would kill it. Nothing once the command has ended, nor where SIGINT is ignored.
+        if _RUNNING[0]:
+            _thread.interrupt_main()
+
+    t = threading.Timer(REDELIVER_S, interrupt)
+    t.daemon = True
+    t.start()
+
+
+def _unraisable(hook_args) -> None:
+    """``sys.unraisablehook`` of a command: a Ctrl-C that lands in a callback from C (llvmlite's object cache,
+    during a numba compile) cannot propagate from there. Python would print it as "Exception ignored … Traceback",
+    drop it, and numba fail later with "no compiled object yet": remember it and raise it again in the main thread
+    a moment later (not from here: it would land in this hook). After a Ctrl-C, what finalizers of half-built
+    objects raise is its echo: not printed."""
+    try:
+        if hook_args.exc_type is not None and issubclass(hook_args.exc_type, KeyboardInterrupt):
+            _INTERRUPTED[0] = True
+            _redeliver()
+        elif not _INTERRUPTED[0]:
+            _PREVIOUS_HOOK[0](hook_args)
+    except KeyboardInterrupt:  # a redelivered one that landed in here: once more
+        _INTERRUPTED[0] = True
+        _redeliver()
+
+
 def main(argv: list[str] | None = None) -> int:
     from .. import io
 
@@ -71,6 +111,11 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 0
     ok = False
+    _INTERRUPTED[0] = False
+    _RUNNING[0] = True
+    if sys.unraisablehook is not _unraisable:
+        _PREVIOUS_HOOK[0] = sys.unraisablehook
+    sys.unraisablehook = _unraisable  # kept after the command: finalizers run at exit too
     try:
         _check_environment()
         rc = int(args.func(args) or 0)
@@ -80,14 +125,19 @@ def main(argv: list[str] | None = None) -> int:
         print(f"racemj: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
+        _INTERRUPTED[0] = True
         print("racemj: interrupted", file=sys.stderr)
         return 130
     except Exception as exc:
-        if not _caused_by_interrupt(exc):
+        # a Ctrl-C swallowed inside a C callback shows up as some other error of that library afterwards
+        if not (_caused_by_interrupt(exc) or _INTERRUPTED[0]):
             raise
+        _INTERRUPTED[0] = True
         print("racemj: interrupted", file=sys.stderr)  # e.g. Ctrl-C inside a C extension's import, which
         return 130  # pybind11 reports as "ImportError: initialization failed" caused by the KeyboardInterrupt
     finally:
+        _RUNNING[0] = False
+        io.end_runs()
         if ok:
             io.forget_created_dirs()
         else:

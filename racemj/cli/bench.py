@@ -35,17 +35,18 @@ def register(sub) -> None:
                                    "the wall time of one lap with no observer, a no-op observer and a rerun "
                                    "recording (what logging costs, and that it costs nothing when off); "
                                    "--sweep adds the wall time of the full 15 × 5 sweep.")
-    from .common import positive_int
+    from .common import bounded, bounds_text
 
     p.add_argument("--airframe", default="SY250", metavar="AIRFRAME", help="airframe to step and fly (default SY250)")
     p.add_argument("--track", default="square", metavar="TRACK", help="track of the one-lap timings (default square)")
-    p.add_argument("--steps", type=positive_int, default=200_000, metavar="N",
-                   help="physics steps per step-rate measurement (default 200000)")
+    p.add_argument("--steps", type=bounded("bench --steps"), default=200_000, metavar="N",
+                   help=f"physics steps per step-rate measurement, {bounds_text('bench --steps')} (default 200000)")
     p.add_argument("--sweep", action="store_true", help="also time the full 15 airframes × 5 tracks sweep")
     p.add_argument("--no-observers", action="store_true", help="skip the one-lap observer-cost measurement")
-    p.add_argument("--batch", type=positive_int, metavar="N",
-                   help="also time N drones stepped together on threads against one alone (batch_speedup) and "
-                        "the Gymnasium env and vector env (env-steps/s)")
+    p.add_argument("--batch", type=bounded("bench --batch"), metavar="N",
+                   help=f"also time N drones ({bounds_text('bench --batch')}) stepped together on threads against "
+                        "one alone (batch_speedup) and the Gymnasium env and vector env (env-steps/s) (default: no "
+                        "batch measurement)")
     p.add_argument("--batch-only", action="store_true", help="with --batch: only the batch and env measurements")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     p.set_defaults(func=cmd_bench)

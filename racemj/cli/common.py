@@ -3,6 +3,8 @@ the run flags (``--laps``, ``--gains``, ``--pilot``, ``--timeout``), ``--quiet``
 
 Parsers are argparse ``type=`` functions: a bad value ends as ``racemj: error: argument --flag:
 'value': what is allowed`` on one line, exit status 2 (see :class:`racemj.cli._Parser`).
+Every count, rate, size and time a user types is checked against :data:`BOUNDS` by :func:`bounded`, before
+anything is loaded or allocated, and each flag's ``--help`` shows its range (:func:`bounds_text`).
 Nothing here imports more than the standard library, so ``racemj --help`` stays fast.
 """
 
@@ -10,46 +12,90 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
+import sys
+from dataclasses import dataclass
 
-MAX_LAPS = 1000
-"""More laps than any pack can fly (a 1800 mAh 4S pack flies ~40 laps of ``square``)."""
-MAX_TIMEOUT_S = 24 * 3600.0
-"""Simulated-time limit, s: a day of flight is more than any battery holds."""
-
-
-def positive_int(text: str, *, hi: int | None = None) -> int:
-    try:
-        n = int(str(text).strip())
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r}: an integer >= 1") from None
-    if n < 1 or (hi is not None and n > hi):
-        raise argparse.ArgumentTypeError(f"{text!r}: an integer from 1 to {hi}" if hi else f"{text!r}: an integer >= 1")
-    return n
+from ..errors import excerpt
 
 
-def laps(text: str) -> int:
-    return positive_int(text, hi=MAX_LAPS)
+@dataclass(frozen=True)
+class Bound:
+    """The range a number given on the command line must lie in (``lo``..``hi`` in ``unit``) and why."""
+
+    lo: float
+    hi: float
+    unit: str
+    why: str
+    integer: bool = True
+    lo_open: bool = False  # lo itself refused (a time > 0)
+    hi_open: bool = False
 
 
-def seconds(text: str, *, allow_zero: bool = False, hi: float | None = MAX_TIMEOUT_S) -> float:
-    """A finite time in seconds, > 0 (or >= 0), at most ``hi``."""
-    try:
-        x = float(text)
-    except ValueError:
-        x = math.nan
-    ok = math.isfinite(x) and (x >= 0 if allow_zero else x > 0) and (hi is None or x <= hi)
-    if not ok:
-        low = ">= 0" if allow_zero else "> 0"
-        raise argparse.ArgumentTypeError(f"{text!r}: a time in seconds {low}" + (f" and <= {hi:g}" if hi else ""))
-    return x
+BOUNDS: dict[str, Bound] = {
+    "--laps": Bound(1, 1000, "laps", "more than any pack flies: a 1800 mAh 4S pack flies ~40 laps of square"),
+    "--timeout": Bound(0, 24 * 3600, "s", "simulated time; a day of flight is more than any battery holds",
+                       integer=False, lo_open=True),
+    "fly --stick-rate": Bound(10, 1000, "Hz", "at most one stick sample per 1 ms physics step; RC links send "
+                              "25 Hz or more", integer=False),
+    "fly --angle-limit": Bound(0, 90, "deg", "roll/pitch at full stick in angle mode", integer=False,
+                               lo_open=True, hi_open=True),
+    "--jobs": Bound(1, 1024, "workers", "processes or Ray tasks at once"),
+    "sweep --seeds": Bound(1, 1000, "seeds", "each seed flies every airframe x track once more"),
+    "optimal --laps": Bound(1, 5, "laps", "the flying lap is the last one, entered at racing speed from lap 2 on; "
+                            "each lap adds to the solve: 2 laps of split_s take ~7 min"),
+    "optimal --nodes": Bound(2, 64, "nodes per leg", "16 converge within 0.3 %; the convergence check solves again "
+                             "with twice as many"),
+    "optimize --seed": Bound(0, 2**32 - 1, "", "numpy's seed range"),
+    "optimize --pop": Bound(4, 10000, "candidates", "the problem file's optimizer.pop range"),
+    "optimize --gen": Bound(1, 10000, "generations", "the problem file's optimizer.gen range"),
+    "render --fps": Bound(1, 240, "fps", "frames of simulated time per second of video", integer=False),
+    "render --duration": Bound(0, 24 * 3600, "s", "simulated time, as --timeout", integer=False, lo_open=True),
+    "render --still-time": Bound(0, 24 * 3600, "s", "simulated time, as --timeout", integer=False),
+    "bench --steps": Bound(1, 10_000_000, "steps", "10 M steps take ~40 s per measurement at 240 000 steps/s"),
+    "bench --batch": Bound(1, 1024, "drones", "one MjData each, stepped on the machine's threads"),
+}
+"""Every bounded number of the command line: key ``--flag`` (the same on every command) or
+``command --flag``. The one owner of these ranges; :func:`bounded` checks them, :func:`bounds_text` shows them."""
 
 
-def time_s(text: str) -> float:
-    return seconds(text)
+def _fmt(x: float) -> str:
+    return str(int(x)) if float(x).is_integer() else f"{x:g}"
 
 
-def time_or_zero_s(text: str) -> float:
-    return seconds(text, allow_zero=True)
+def bounds_text(key: str) -> str:
+    """The range of ``BOUNDS[key]`` as shown in ``--help`` and errors, e.g. ``1-1000 laps``, ``> 0 and <= 86400 s``."""
+    b = BOUNDS[key]
+    unit = f" {b.unit}" if b.unit else ""
+    if not (b.lo_open or b.hi_open):
+        return f"{_fmt(b.lo)}-{_fmt(b.hi)}{unit}"
+    return f"{'>' if b.lo_open else '>='} {_fmt(b.lo)} and {'<' if b.hi_open else '<='} {_fmt(b.hi)}{unit}"
+
+
+def bounded(key: str):
+    """The argparse ``type=`` function of ``BOUNDS[key]``: text → int or float inside the range, else one line
+    ``'text': an integer 1-1000 laps (why)``."""
+    b = BOUNDS[key]
+
+    def parse(text: str) -> int | float:
+        try:
+            x = int(str(text).strip()) if b.integer else float(text)
+        except (ValueError, OverflowError):
+            x = math.nan
+        ok = (math.isfinite(x) and (x > b.lo if b.lo_open else x >= b.lo)
+              and (x < b.hi if b.hi_open else x <= b.hi))
+        if not ok:
+            kind = "an integer" if b.integer else "a number"
+            raise argparse.ArgumentTypeError(f"{excerpt(text)}: {kind} {bounds_text(key)} ({b.why})")
+        return x
+
+    parse.__name__ = key.split()[-1].lstrip("-").replace("-", "_")
+    parse.bound_key = key  # which range its --help must show (tests/test_cli_help.py)
+    return parse
+
+
+laps = bounded("--laps")
+time_s = bounded("--timeout")
 
 
 def number(text: str, what: str = "a number > 0") -> float:
@@ -58,28 +104,36 @@ def number(text: str, what: str = "a number > 0") -> float:
     except ValueError:
         x = math.nan
     if not (math.isfinite(x) and x > 0):
-        raise argparse.ArgumentTypeError(f"{text!r}: {what}")
+        raise argparse.ArgumentTypeError(f"{excerpt(text)}: {what}")
     return x
+
+
+def has_display() -> bool:
+    """False on Linux with neither DISPLAY nor WAYLAND_DISPLAY set: no window (the rerun viewer) can open."""
+    return not sys.platform.startswith("linux") or bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
 
 
 def add_run_flags(p: argparse.ArgumentParser, *, laps_default: str = "the track file's",
                   many_gains: bool = False) -> None:
     """The flags of a flown run, the same on ``fly``, ``render`` and ``sweep`` (``many_gains``: a list)."""
-    p.add_argument("--laps", type=laps, metavar="N", help=f"laps to fly, 1-{MAX_LAPS} (default: {laps_default})")
+    p.add_argument("--laps", type=laps, metavar="N",
+                   help=f"laps to fly, {bounds_text('--laps')} (default: {laps_default})")
     if many_gains:
         p.add_argument("--gains", nargs="+", default=[], metavar="FILE",
                        help="controller gains YAML files, one gain set each (default: the model's tuned gains)")
     else:
         p.add_argument("--gains", metavar="FILE", help="controller gains YAML (default: the model's tuned gains)")
     if many_gains:
-        p.add_argument("--pilot", metavar="PILOTS", help="comma list of pilots: paper, limit, optimal or pilot "
-                                                          "parameter YAML files (default: paper)")
+        p.add_argument("--pilot", metavar="PILOTS", help="comma list of pilots: paper, limit, optimal, envelope or "
+                                                          "pilot parameter YAML files (default: paper)")
     else:
         p.add_argument("--pilot", metavar="PILOT", help="paper (default: racemj/guidance/default_pilot.yaml), limit "
-                                                        "(limits from the airframe), optimal (tracks the time-optimal "
-                                                        "plan) or a pilot parameter file .yaml/.yml")
+                                                        "(its racing line at the airframe's limits, a few seconds of "
+                                                        "search), optimal (tracks the time-optimal plan), envelope "
+                                                        "(the reactive pilot at the airframe's envelope) or a pilot "
+                                                        "parameter file .yaml/.yml")
     p.add_argument("--timeout", type=time_s, metavar="S",
-                   help="simulated-time limit, s, > 0 (default: 20 s + the laps at 3 m/s)")
+                   help=f"simulated-time limit, {bounds_text('--timeout')} (default: 20 s + the laps at 3 m/s)")
 
 
 def add_quiet(p: argparse.ArgumentParser) -> None:

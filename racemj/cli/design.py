@@ -25,7 +25,9 @@ def register(subparsers) -> None:
                    help="write the tuned gains to models/<NAME>/gains.yaml (a user airframe: ./models/<NAME>/ and "
                         "the per-user gains cache that fly, render and sweep read)")
     p.add_argument("--requirements", metavar="FILE", help="requirements YAML overriding the defaults")
-    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar on stderr")
+    from .common import add_quiet
+
+    add_quiet(p)
     p.set_defaults(func=run)
 
 
@@ -90,10 +92,16 @@ def run(args) -> int:
             if not v.is_seed:
                 check_user_name(v, "--save")
             roots[v.name] = seed_models_dir("design --save") if v.is_seed else user_models_dir(None, "--save")
-    if args.plots:
-        from ..io import probe_dir
+    from ..cache import cache_flag
+    from ..io import begin_run, preflight
+    from ..sim.models import user_gains_dir
 
-        probe_dir(args.plots, "--plots")
+    # every place the design writes, checked before its minute of work: models folder, gains cache, --plots
+    saves = [(roots[v.name] / v.name, "--save") for v in vehicles if args.save]
+    caches = [(user_gains_dir(), cache_flag())] if args.save and any(not v.is_seed for v in vehicles) else []
+    preflight(dirs=saves + caches + ([(args.plots, "--plots")] if args.plots else []))
+    if args.plots:
+        begin_run(args.plots, "--plots")  # the folder holds this design's plots alone
     results = []
     bar = tqdm(vehicles, desc="design", unit="airframe", file=sys.stderr, disable=args.quiet or len(vehicles) < 2,
                leave=False, dynamic_ncols=True)
@@ -114,11 +122,10 @@ def run(args) -> int:
             if not args.json:
                 tqdm.write(f"wrote {path}")
             if not vehicle.is_seed:  # and where fly, render and sweep look for a user airframe's gains
-                from ..control.gains import save_gains
-                from ..sim.models import user_gains_path
+                from ..sim.models import write_cached_gains
 
-                cached = user_gains_path(vehicle)
-                save_gains(result.gains, cached, header=f"racemj design {vehicle.source} --save")
+                cached = write_cached_gains(vehicle, result.gains, f"racemj design {vehicle.source} --save",
+                                            made_by=f"racemj design {vehicle.source} --save")
                 if not args.json:
                     tqdm.write(f"wrote {cached} (used by fly, render and sweep for this airframe)")
         if args.plots:

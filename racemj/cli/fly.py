@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 from ..errors import RacemjError
-from .common import add_quiet, add_run_flags, number
+from .common import add_quiet, add_run_flags, bounded, bounds_text, has_display
 
 DEFAULT_AIRFRAME = "SY250"
 DEFAULT_TRACK = "square"
@@ -86,26 +86,46 @@ def _check_connect(addr: str) -> None:
 
 def _check_display() -> None:
     """``--rerun`` spawns a viewer window: refuse at once on a machine with no screen."""
-    import os
-    import sys
-
-    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+    if not has_display():
         raise RacemjError("--rerun: no display here (DISPLAY and WAYLAND_DISPLAY are unset) to open the rerun "
                           "viewer on; use --save FILE.rrd and `racemj replay FILE.rrd` where there is a screen, or "
                           "--connect rerun+http://HOST:9876/proxy to a viewer elsewhere")
 
 
-def load_run_inputs(args):
-    """Vehicle, track (with ``--laps``), gains and pilot of the run flags (each error names its file)."""
+def run_cache_dirs(vehicle, gains_file, pilot_name: str) -> list:
+    """The per-user cache folders a run may write (:func:`racemj.io.preflight` pairs): a user airframe's designed
+    gains without ``--gains``, the optimal pilot's plan."""
+    from ..cache import cache_flag
+
+    dirs = []
+    if not gains_file and not vehicle.is_seed:
+        from ..sim.models import user_gains_dir
+
+        dirs.append((user_gains_dir(), cache_flag()))
+    if pilot_name == "optimal":
+        from ..planning.cache import cache_dir
+
+        dirs.append((cache_dir(), cache_flag()))
+    return dirs
+
+
+def load_run_inputs(args, outputs=None):
+    """Vehicle, track (with ``--laps``), gains and pilot of the run flags (each error names its file).
+
+    ``outputs(vehicle, track)``: the run's output ``(dirs, files)`` for :func:`racemj.io.preflight`, checked with
+    the cache folders the run may write before any design or planning (a bad one costs no work)."""
     from ..control.gains import load_gains
     from ..guidance.select import check_pilot, resolve_pilot
+    from ..io import preflight
     from ..tracks import load_track
     from ..vehicle import check_can_fly, load_vehicle
 
-    check_pilot(args.pilot)  # a bad name is reported before anything is loaded
+    pilot_name = check_pilot(args.pilot)  # a bad name is reported before anything is loaded
     vehicle = load_vehicle(args.airframe)
     track = load_track(args.track)
     check_can_fly(vehicle, f"track {track.name}")  # before any design or planning: one line, exit 2
+    dirs, files = outputs(vehicle, track) if outputs else ([], [])
+    preflight(dirs=[*dirs, *run_cache_dirs(vehicle, args.gains, pilot_name)], files=files)
     if args.laps is not None:
         track = track.with_laps(args.laps)
     if args.gains:
@@ -121,8 +141,8 @@ def load_run_inputs(args):
 def cmd_fly(args) -> int:
     import contextlib
 
-    from ..io import atomic_path, check_output_file
-    from ..results import check_output_dir, save_episode
+    from ..io import atomic_path, begin_run
+    from ..results import save_episode
     from .progress import FlightProgress
 
     if args.connect:
@@ -143,10 +163,14 @@ def cmd_fly(args) -> int:
         profile = load_rates(args.rates) if args.rates else default_rates()
         rate = args.stick_rate or 250.0
         sticks = load_sticks(args.sticks, rate, hold=args.hold)
-    vehicle, track, gains, pilot = load_run_inputs(args)
-    out = check_output_dir(args.out or Path("runs") / f"{vehicle.name}-{track.name}")
-    if args.save:
-        check_output_file(args.save, "--save", (".rrd",))
+
+    def outputs(vehicle, track):  # the default folder is named by the loaded airframe and track
+        out = Path(args.out) if args.out else Path("runs") / f"{vehicle.name}-{track.name}"
+        return [(out, "--out")], ([(args.save, "--save", (".rrd",))] if args.save else [])
+
+    vehicle, track, gains, pilot = load_run_inputs(args, outputs)
+    # the folder holds this run's outputs alone: a previous run's plots or recording go first
+    out = begin_run(args.out or Path("runs") / f"{vehicle.name}-{track.name}", "--out")
     from ..sim.runner import ExitStatus, default_timeout, fly
     timeout = args.timeout if args.timeout is not None else default_timeout(track)
     observers = [FlightProgress(timeout, disable=args.quiet or args.json, quiet=args.quiet)]
@@ -239,11 +263,13 @@ def register(sub) -> None:
     g.add_argument("--sticks", metavar="FILE", help="stick CSV: time_s,throttle,roll,pitch,yaw (see racemj.guidance.sticks)")
     g.add_argument("--rates", metavar="FILE", help="Betaflight rates profile YAML (default racemj/control/default_rates.yaml)")
     g.add_argument("--stick-mode", choices=("acro", "angle"), help="acro: body rates (default); angle: roll/pitch angles")
-    g.add_argument("--stick-rate", type=lambda t: number(t, "a rate in Hz > 0"), metavar="HZ",
-                   help="resample the sticks to this rate and step the simulator once per sample (default 250 Hz)")
+    g.add_argument("--stick-rate", type=bounded("fly --stick-rate"), metavar="HZ",
+                   help="resample the sticks to this rate and step the simulator once per sample, "
+                        f"{bounds_text('fly --stick-rate')}, dividing the 1 kHz physics rate (default 250 Hz)")
     g.add_argument("--hold", action="store_true", help="sample-and-hold resampling instead of linear interpolation")
-    g.add_argument("--angle-limit", type=lambda t: number(t, "degrees > 0"), metavar="DEG",
-                   help="angle mode: roll/pitch at full stick, degrees (default 55, Betaflight's level_angle_limit)")
+    g.add_argument("--angle-limit", type=bounded("fly --angle-limit"), metavar="DEG",
+                   help=f"angle mode: roll/pitch at full stick, {bounds_text('fly --angle-limit')} (default 55, "
+                        "Betaflight's level_angle_limit)")
     add_quiet(p)
     p.set_defaults(func=cmd_fly)
 

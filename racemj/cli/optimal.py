@@ -8,16 +8,6 @@ import math
 from ..errors import RacemjError
 
 
-def _positive_int(value: str, flag: str, lo: int) -> int:
-    try:
-        n = int(value)
-    except ValueError:
-        n = lo - 1
-    if n < lo:
-        raise RacemjError(f"{flag} = {value!r}: an integer >= {lo}")
-    return n
-
-
 def _metres(value: str, flag: str, *, lo: float = 0.0, allow_none: bool = False) -> float:
     if allow_none and value.lower() == "none":
         return -math.inf
@@ -81,18 +71,34 @@ def cmd_optimal(args) -> int:
     from ..planning.solve import PlannerSettings
     from ..results import check_output_dir
     from ..tracks import load_track
+    from ..yamlio import check_name
+    from .common import BOUNDS, bounds_text
 
-    laps = _positive_int(args.laps, "--laps", 1) if args.laps is not None else None
-    nodes = _positive_int(args.nodes, "--nodes", 2)
+    laps, nodes = args.laps, args.nodes
     floor = _metres(args.floor, "--floor", allow_none=True) if args.floor is not None else FLOOR_M
     clearance = _metres(args.clearance, "--clearance") if args.clearance is not None else CLEARANCE_M
     spheres = _metres(args.gate_spheres, "--gate-spheres", lo=1e-3) if args.gate_spheres is not None else None
     track = load_track(args.track)
+    if laps is None and track.laps > BOUNDS["optimal --laps"].hi:  # the track file's laps, bounded as --laps is
+        raise RacemjError(f"{track.source or args.track}: laps = {track.laps}: too many to plan; give --laps N, "
+                          f"{bounds_text('optimal --laps')}")
     out = check_output_dir(args.out) if args.out else None
     model = load_planner_model(args.airframe)
+    check_name(model.name, args.airframe)  # it names the output files (issue 22; to move where
+    # racemj.planning.model reads a planner-model YAML's name)
     settings = PlannerSettings(nodes=nodes, min_altitude=floor, clearance=clearance, gate_spheres=spheres,
                                obstacles=spheres is None)
     cache = not args.no_cache
+    if cache:  # the solve takes minutes: an unwritable cache is said now, not after it
+        from ..cache import cache_flag
+        from ..io import preflight
+        from ..planning.cache import cache_dir
+
+        preflight(dirs=[(cache_dir(), cache_flag())])
+    if out is not None:
+        from ..io import begin_run
+
+        begin_run(out, "--out")  # the folder holds this plan's files alone
     segments = ("flying", "standing") if args.segment == "both" else (args.segment,)
     results, parts = {}, {}
     for name in segments:
@@ -143,6 +149,8 @@ def cmd_optimal(args) -> int:
 
 
 def register(subparsers) -> None:
+    from .common import bounded, bounds_text
+
     p = subparsers.add_parser("optimal", help="time-optimal reference laps (CasADi/IPOPT) of an airframe on a track",
                               description="Plan the time-optimal runs of TRACK by AIRFRAME: a point-mass warm start, "
                               "then the full rigid body with rotor lag, thrust and body-rate limits, a floor and "
@@ -153,15 +161,18 @@ def register(subparsers) -> None:
                               "whether the time has converged.")
     p.add_argument("airframe", metavar="AIRFRAME", help="seed airframe (SY250), vehicle YAML, or CPC_QUAD")
     p.add_argument("track", metavar="TRACK", help="track name (square, split_s, ...) or YAML path")
-    p.add_argument("--laps", default=None, metavar="N", help="laps of the flying segment (default: the track's); "
+    p.add_argument("--laps", type=bounded("optimal --laps"), default=None, metavar="N",
+                   help=f"laps of the flying segment, {bounds_text('optimal --laps')} (default: the track's); "
                    "2 gives a lap entered at racing speed")
-    p.add_argument("--nodes", default="16", metavar="N", help="shooting intervals per leg (default 16)")
-    p.add_argument("--floor", default=None, metavar="M", help="lowest height of the drone's centre, m (default 0.5; "
-                   "none: no floor)")
+    p.add_argument("--nodes", type=bounded("optimal --nodes"), default=16, metavar="N",
+                   help=f"shooting intervals per leg, {bounds_text('optimal --nodes')} (default 16)")
+    p.add_argument("--floor", default=None, metavar="M", help="lowest height of the drone's centre, >= 0 m, or none: "
+                   "no floor (default 0.5)")
     p.add_argument("--clearance", default=None, metavar="M", help="clearance beyond the drone's radius from every "
-                   "gate pole and bar, m (default 0.1)")
-    p.add_argument("--gate-spheres", default=None, metavar="R", help="pass within R m of every gate centre instead "
-                   "of through the openings, with no poles or bars (the published Split-S benchmark: 0.3)")
+                   "gate pole and bar, >= 0 m (default 0.1)")
+    p.add_argument("--gate-spheres", default=None, metavar="R", help="pass within R m of every gate centre, "
+                   "R >= 0.001 m, instead of through the openings, with no poles or bars (the published Split-S "
+                   "benchmark: 0.3; default: through the openings)")
     p.add_argument("--segment", choices=("both", "flying", "standing"), default="both",
                    help="which runs to plan: the flying lap, the standing start to the last gate, or both (default)")
     p.add_argument("--no-convergence", action="store_true", help="skip the re-solves with twice the nodes")

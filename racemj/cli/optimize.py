@@ -5,13 +5,16 @@ from __future__ import annotations
 
 
 def cmd_optimize(args) -> int:
-    from ..io import probe_dir
+    from ..backends import BackendOptions
+    from ..io import begin_run
     from ..optimize.problem import load_problem
     from ..optimize.report import write_outputs
     from ..optimize.run import run_optimization
 
     problem = load_problem(args.problem)
-    probe_dir(args.out, "--out")
+    BackendOptions(args.backend)  # Ray missing is said before the folder is touched
+    # the folder holds this run's outputs alone; candidates/ is the resumable store, kept
+    begin_run(args.out, "--out", keep=("candidates",))
     if not args.quiet:
         from .progress import compile_notice
 
@@ -32,31 +35,8 @@ def cmd_optimize(args) -> int:
     return 0
 
 
-def _seed(text: str) -> int:
-    import argparse
-
-    try:
-        n = int(str(text).strip())
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r}: an integer >= 0") from None
-    if n < 0:
-        raise argparse.ArgumentTypeError(f"{text!r}: an integer >= 0")
-    return n
-
-
-def _pop(text: str) -> int:
-    import argparse
-
-    from .common import positive_int
-
-    n = positive_int(text)
-    if n < 4:
-        raise argparse.ArgumentTypeError(f"{text!r}: a population of at least 4")
-    return n
-
-
 def register(sub) -> None:
-    from .common import add_quiet, positive_int
+    from .common import add_quiet, bounded, bounds_text
 
     p = sub.add_parser("optimize", help="multi-objective airframe design (NSGA-II), every candidate built and flown",
                        description="Optimise the airframe (shape, wheelbases, arm angles and size, propeller, motor KV, "
@@ -66,18 +46,20 @@ def register(sub) -> None:
                                    "same seed gives the same front. Writes OUT/front.{md,csv}, OUT/front/*.yaml, "
                                    "OUT/figures/*.png and OUT/report.md.")
     p.add_argument("--problem", default="default", metavar="FILE",
-                   help="'default' (racemj/optimize/default_problem.yaml) or a problem YAML file")
-    p.add_argument("--seed", type=_seed, default=0, metavar="N",
-                   help="random seed of the optimiser (default 0)")
+                   help="'default' (racemj/optimize/default_problem.yaml; the default) or a problem YAML file")
+    p.add_argument("--seed", type=bounded("optimize --seed"), default=0, metavar="N",
+                   help=f"random seed of the optimiser, {bounds_text('optimize --seed')} (default 0)")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder (and result store)")
-    p.add_argument("-j", "--jobs", type=positive_int, default=None, metavar="N",
-                   help="parallel evaluations (default: all cores; 1 = in this process)")
+    p.add_argument("-j", "--jobs", type=bounded("--jobs"), default=None, metavar="N",
+                   help=f"parallel evaluations, {bounds_text('--jobs')} (default: all cores; 1 = in this process)")
     p.add_argument("--backend", choices=("local", "ray"), default="local",
-                   help="local process pool, or Ray tasks (pip install 'racemj[cluster]')")
+                   help="local process pool (default), or Ray tasks (pip install 'racemj[cluster]')")
     p.add_argument("--address", default=None, metavar="ADDR",
                    help="Ray cluster address for --backend ray (default: $RAY_ADDRESS, else a local Ray)")
-    p.add_argument("--pop", type=_pop, default=None, metavar="N", help="population size (default: the problem's)")
-    p.add_argument("--gen", type=positive_int, default=None, metavar="N", help="generations (default: the problem's)")
+    p.add_argument("--pop", type=bounded("optimize --pop"), default=None, metavar="N",
+                   help=f"population size, {bounds_text('optimize --pop')} (default: the problem's)")
+    p.add_argument("--gen", type=bounded("optimize --gen"), default=None, metavar="N",
+                   help=f"generations, {bounds_text('optimize --gen')} (default: the problem's)")
     p.add_argument("--no-seeds", action="store_true", help="do not evaluate the 15 seed frames for the report")
     add_quiet(p)
     p.set_defaults(func=cmd_optimize)

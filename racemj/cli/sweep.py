@@ -11,10 +11,12 @@ def cmd_sweep(args) -> int:
     runs = expand_runs(args.airframes, args.tracks, laps=args.laps or 1, gains_files=args.gains, seeds=args.seeds,
                        pilot=args.pilot, timeout_s=args.timeout)
     if not args.quiet:
+        from ..backends import BackendOptions
         from ..io import probe_dir
         from .progress import compile_notice
 
-        probe_dir(args.out, "--out")  # a bad --out is reported alone, before any notice
+        BackendOptions(args.backend)  # Ray missing, and a bad --out, are reported alone, before any notice
+        probe_dir(args.out, "--out")
         compile_notice()
     res = run_sweep(runs, args.out, jobs=args.jobs, backend=args.backend, address=args.address,
                     progress=not args.quiet)
@@ -40,7 +42,7 @@ def cmd_report(args) -> int:
 
 
 def register(sub) -> None:
-    from .common import add_quiet, add_run_flags, positive_int
+    from .common import add_quiet, add_run_flags, bounded, bounds_text
 
     p = sub.add_parser("sweep", help="fly airframes × tracks (× gains × seeds) in parallel into a results table",
                        description="Fly every airframe on every track, in parallel, resumably; writes "
@@ -52,12 +54,13 @@ def register(sub) -> None:
     p.add_argument("--tracks", nargs="+", default=["all"], metavar="TRACK",
                    help="'all', track names or track YAML files, comma- or space-separated (default: all)")
     add_run_flags(p, laps_default="1", many_gains=True)
-    p.add_argument("--seeds", type=positive_int, default=1, metavar="N",
-                   help="seeds per configuration, 0..N-1 (default 1: the nominal start)")
-    p.add_argument("-j", "--jobs", type=positive_int, default=None, metavar="N",
-                   help="parallel workers (default: all cores; 1 = in this process)")
+    p.add_argument("--seeds", type=bounded("sweep --seeds"), default=1, metavar="N",
+                   help=f"seeds per configuration, 0..N-1, N {bounds_text('sweep --seeds')} "
+                        "(default 1: the nominal start)")
+    p.add_argument("-j", "--jobs", type=bounded("--jobs"), default=None, metavar="N",
+                   help=f"parallel workers, {bounds_text('--jobs')} (default: all cores; 1 = in this process)")
     p.add_argument("--backend", choices=("local", "ray"), default="local",
-                   help="local process pool, or Ray tasks (pip install 'racemj[cluster]')")
+                   help="local process pool (default), or Ray tasks (pip install 'racemj[cluster]')")
     p.add_argument("--address", default=None, metavar="ADDR",
                    help="Ray cluster address, e.g. ray://head:10001 or auto (default: $RAY_ADDRESS, else a local Ray)")
     p.add_argument("--out", default="sweep", metavar="DIR", help="output folder (default ./sweep); re-running resumes")

@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 from ..errors import RacemjError
-from .common import add_quiet, add_run_flags
+from .common import add_quiet, add_run_flags, bounded, bounds_text, has_display
 
 CAMERAS = ("fpv", "chase", "top", "overview")  # = racemj.render.CAMERAS (not imported: --help stays fast)
 
@@ -23,12 +22,17 @@ def register(subparsers) -> None:
                         "track); default fpv")
     p.add_argument("--size", default="640x360", metavar="WxH",
                    help="frame size in pixels, even, 64x48 to 1920x1080 (default 640x360)")
-    p.add_argument("--fps", default="30", metavar="N", help="frames per second of simulated time, 1-240 (default 30)")
+    p.add_argument("--fps", type=bounded("render --fps"), default=30, metavar="N",
+                   help=f"frames per second of simulated time, {bounds_text('render --fps')} (default 30)")
     p.add_argument("--no-osd", action="store_true", help="no speed / lap clock / battery overlay")
     p.add_argument("--still", metavar="FILE", help="also write one frame as PNG (mid-run unless --still-time)")
-    p.add_argument("--still-time", metavar="S", help="simulated time of the --still frame, s (>= 0; the first "
-                                                     "frame at or after it; the last frame if the run ends first)")
-    p.add_argument("--duration", metavar="S", help="stop after S seconds of simulated time")
+    p.add_argument("--still-time", type=bounded("render --still-time"), metavar="S",
+                   help=f"simulated time of the --still frame, {bounds_text('render --still-time')} (the first "
+                        "frame at or after it; the last frame if the run ends first; default: mid-run, half the "
+                        "--duration or of 1 s + the laps at 10 m/s)")
+    p.add_argument("--duration", type=bounded("render --duration"), metavar="S",
+                   help=f"stop after S seconds of simulated time, {bounds_text('render --duration')} (default: "
+                        "the whole run, to its end or --timeout)")
     add_run_flags(p)
     add_quiet(p)
     p.set_defaults(func=_render)
@@ -39,26 +43,6 @@ def register(subparsers) -> None:
     r.set_defaults(func=_replay)
 
 
-def _number(text, flag: str) -> float:
-    try:
-        value = float(text)
-    except (TypeError, ValueError):
-        raise RacemjError(f"{flag} {text!r}: expected a number") from None
-    if not math.isfinite(value) or value <= 0:
-        raise RacemjError(f"{flag} {text!r}: must be a positive number")
-    return value
-
-
-def _time(text, flag: str) -> float:
-    try:
-        value = float(text)
-    except (TypeError, ValueError):
-        raise RacemjError(f"{flag} {text!r}: expected a time in seconds") from None
-    if not math.isfinite(value) or value < 0:
-        raise RacemjError(f"{flag} {text!r}: must be a time >= 0 s")
-    return value
-
-
 def _render(args) -> int:
     from ..render import render_lap
     from ..render.video import parse_size
@@ -66,12 +50,11 @@ def _render(args) -> int:
     from .progress import FlightProgress
 
     size = parse_size(args.size, "--size")
-    fps = _number(args.fps, "--fps")
-    duration = _number(args.duration, "--duration") if args.duration is not None else None
-    still_time = _time(args.still_time, "--still-time") if args.still_time is not None else None
+    fps, duration, still_time = args.fps, args.duration, args.still_time
     if still_time is not None and args.still is None:
         raise RacemjError(f"--still-time {args.still_time}: needs --still F.png (the file to write the frame to)")
-    vehicle, track, gains, pilot = load_run_inputs(args)
+    files = [(args.output, "-o", (".mp4",))] + ([(args.still, "--still", (".png",))] if args.still else [])
+    vehicle, track, gains, pilot = load_run_inputs(args, lambda vehicle, track: ([], files))
     progress = FlightProgress(args.timeout, disable=args.quiet, desc="render", quiet=args.quiet)
     result = render_lap(vehicle, track, Path(args.output), camera=args.camera, size=size, fps=fps,
                         osd=not args.no_osd, duration_s=duration, still_path=args.still, still_time_s=still_time,
@@ -83,6 +66,11 @@ def _render(args) -> int:
 
 
 def _replay(args) -> int:
-    from ..viz import replay
+    from ..viz.rerun_log import check_recording, replay
 
-    return replay(Path(args.file))
+    path = check_recording(Path(args.file))  # a bad file is named before the display is looked for
+    if not has_display():
+        raise RacemjError(f"replay {path}: no display here (DISPLAY and WAYLAND_DISPLAY are unset) to open the rerun "
+                          f"viewer on; copy the file to a machine with a screen and run `rerun {path}` there, run "
+                          f"`rerun --web-viewer {path}` and open the printed URL in a browser, or set DISPLAY")
+    return replay(path)

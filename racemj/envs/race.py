@@ -40,6 +40,9 @@ mode           values                                                          s
                (:mod:`racemj.envs.sticks`: actual rates + throttle map)          via the rates profile)
 =============  ==============================================================  ======================
 
+Actions are clipped to the box; a NaN or inf entry, or an action that is not 4 numbers, raises ValueError
+naming the mode and the entries (:func:`check_actions`; MuJoCo would only print a warning and fly on).
+
 ``T_max`` is the full-throttle steady thrust of the four rotors on a full pack sagged under their current
 (:func:`racemj.vehicle.sagged_full_throttle_thrust`; SY250: 38.4 N, where the unloaded 16.8 V would give 57 N).
 
@@ -70,12 +73,17 @@ import numpy as np
 from gymnasium import spaces
 
 from ..conventions import GRAVITY
+from ..errors import excerpt
 from ..control.rates import RatesProfile, default_rates, load_rates
 from ..sim.state import ExitStatus, Mode
 from .progress import PR_PASSED, PR_TARGET, GateProgress, distance_to_target, update_progress
 from .sticks import StickCommander, ThrottleMap
 
 ACTION_MODES = ("rates", "attitude", "sticks")
+ACTION_FIELDS = {"rates": ("collective N", "p rad/s", "q rad/s", "r rad/s"),
+                 "attitude": ("collective N", "roll rad", "pitch rad", "yaw rad"),
+                 "sticks": ("throttle", "roll", "pitch", "yaw")}
+"""The four entries of an action per mode (the table above), as error messages name them."""
 CRASHES = frozenset({ExitStatus.CRASH_GROUND, ExitStatus.CRASH_POLE, ExitStatus.CRASH_TILT, ExitStatus.CRASH_RATE,
                      ExitStatus.NUMERICAL})
 
@@ -87,6 +95,45 @@ class RewardWeights:
     gate: float = 10.0
     progress: float = 1.0
     crash: float = -10.0
+
+
+def check_actions(actions, mode: str, n: int | None = None, used: np.ndarray | None = None) -> np.ndarray:
+    """``actions`` as float64 of shape (4,) (one env; any array of 4 numbers) or exactly (n, 4) (a batch, of
+    which only the rows where ``used`` is true are flown: the others may hold anything finite or not).
+
+    Raises ValueError naming the mode and the expected shape, or the non-finite entries: NaN survives the
+    clip to the action space and inf is clipped to a bound, and either would fly on silently (MuJoCo only
+    prints "Nan, Inf or huge value in CTRL" and the status stays running).
+    """
+    shape = (4,) if n is None else (n, 4)
+    try:
+        a = np.asarray(actions, dtype=np.float64)
+    except (TypeError, ValueError):
+        a = None
+    if a is not None and n is None and a.shape == shape and all(map(math.isfinite, a.tolist())):
+        return a  # the common case, without a numpy reduction (np.isfinite(a).all() alone costs ~4 us a step)
+    who = f"racemj/{'RaceVec' if n is not None else 'Race'}-v0 ({mode} actions)"
+    if a is None:
+        raise ValueError(f"{who}: {excerpt(actions)}: expected numbers of shape {shape}")
+    if n is None and a.size == 4:
+        a = a.reshape(4)
+    if a.shape != shape:
+        what = "one action per sub-environment, " if n is not None else ""
+        raise ValueError(f"{who}: an array of shape {a.shape}: expected {what}shape {shape} "
+                         f"({', '.join(ACTION_FIELDS[mode])})")
+    bad = ~np.isfinite(a)
+    if not bad.any():
+        return a
+    if used is not None:
+        bad &= np.asarray(used, dtype=bool)[:, None]
+    if bad.any():
+        names = ACTION_FIELDS[mode]
+        where = [(f"env {ix[0]} " if n is not None else "") + f"[{ix[-1]}] {names[ix[-1]]} = {a[tuple(ix)]}"
+                 for ix in np.argwhere(bad)[:4]]
+        more = f" and {int(bad.sum()) - 4} more" if bad.sum() > 4 else ""
+        raise ValueError(f"{who}: non-finite action entries {', '.join(where)}{more}: every entry must be a "
+                         "finite number")
+    return a
 
 
 def _yaw_quat(yaw: float) -> np.ndarray:
@@ -118,7 +165,10 @@ class RaceCore:
         self.track = load_track(track) if isinstance(track, (str, Path)) else track
         if laps is not None:
             self.track = self.track.with_laps(laps, "laps")
-        self.sim = Simulator(self.vehicle, track=self.track)
+        from ..analysis.autogains import ensure_gains
+
+        # a user airframe flies its own designed gains (designed once on first use and cached), as under `fly`
+        self.sim = Simulator(self.vehicle, gains=ensure_gains(self.vehicle, quiet=True), track=self.track)
         self.sim.set_timeout(math.inf)  # truncation is the env's
         self.action_mode = action_mode
         self.control_steps = int(control_steps)
@@ -133,7 +183,8 @@ class RaceCore:
         self.progress = GateProgress(self.track)
         self.n_gates = self.track.n_waypoints
         self.goal = self.track.laps * self.n_gates
-        self.sticks = StickCommander(self.sim, self.profile, "acro")
+        # the stick path only for stick actions: it sets the ESC idle to the profile's digital idle (one idle)
+        self.sticks = StickCommander(self.sim, self.profile, "acro") if action_mode == "sticks" else None
         self.v_full = self.vehicle.propulsion.battery.cells * float(np.max(self.sim.volt_tab))
         # the collective bound: what the four rotors give at full throttle on the full pack *sagged* under their
         # current (SY250: 38.4 N), not the unloaded pack's 16.8 V (57 N, a bound the frame never reaches)
@@ -201,7 +252,8 @@ class RaceCore:
         yaw = self.track.start_yaw + rng.uniform(-self.start_noise_yaw, self.start_noise_yaw)
         self.sim.reset(start, yaw)
         self.sim.set_command(self._mode, (0.0, 0.0, 0.0, float(self.sim.trim.thrust.sum())))
-        self.sticks.reset(yaw)
+        if self.sticks is not None:
+            self.sticks.reset(yaw)
         self.progress.reset()
         self.steps = 0
         self.done = False
@@ -209,8 +261,13 @@ class RaceCore:
         self.p0[:] = self.sim.data.qpos[0:3]
 
     def apply_action(self, action) -> None:
-        """Set the simulator's command from ``action`` (clipped to the action space)."""
-        a = np.clip(np.asarray(action, dtype=np.float64).reshape(4), self._low, self._high)
+        """Set the simulator's command from ``action`` (clipped to the action space); a wrong shape or a
+        non-finite entry raises ValueError (:func:`check_actions`)."""
+        self.apply_checked(check_actions(action, self.action_mode))
+
+    def apply_checked(self, action: np.ndarray) -> None:
+        """:meth:`apply_action` of an action :func:`check_actions` has passed (float64, (4,), finite)."""
+        a = np.clip(action, self._low, self._high)
         if self.action_mode == "sticks":
             self.sticks.command(a, self.control_steps * self.sim.dt)
         else:  # the simulator's order: [three angles or rates, collective]

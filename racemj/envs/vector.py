@@ -20,7 +20,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from .batch import BatchStepper
-from .race import RaceCore
+from .race import RaceCore, check_actions
 
 
 class RaceVecEnv(VectorEnv):
@@ -77,11 +77,12 @@ class RaceVecEnv(VectorEnv):
         return self._observations(), self._infos()
 
     def step(self, actions):
-        actions = np.asarray(actions)
         active = ~self._autoreset
+        # the whole batch is checked before any drone is commanded (the rows of resetting drones are ignored)
+        actions = check_actions(actions, self.cores[0].action_mode, self.num_envs, active)
         for i, c in enumerate(self.cores):
             if active[i]:
-                c.apply_action(actions[i])
+                c.apply_checked(actions[i])
         status = self.stepper.step(self.control_steps, active)
         for i, c in enumerate(self.cores):
             if active[i]:

@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import RacemjError, config_error
-from ..yamlio import check_keys, load_yaml, number
+from ..yamlio import check_keys, check_name, load_yaml, number
 
 DEFAULT_PROBLEM_FILE = Path(__file__).with_name("default_problem.yaml")
 
@@ -43,7 +43,7 @@ OBJECTIVES = {
     "peak_current": "largest per-motor current on any track, A",
     "effort": "largest |commanded motor voltage - hover voltage| on any leg of any track, V",
 }
-PILOTS = ("auto", "paper", "limit")
+PILOTS = ("auto", "paper", "limit", "envelope")
 TOP_KEYS = ("name", "variables", "objectives", "lap_time_mode", "tracks", "laps", "pilot", "constraints", "optimizer")
 CONSTRAINT_KEYS = ("thrust_to_weight_min", "thrust_to_weight_soc", "pack_c_rate_max", "gate_misses_max")
 OPTIMIZER_KEYS = ("pop", "gen")
@@ -217,9 +217,8 @@ def problem_from_dict(data: Any, source) -> Problem:
         if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= 10000:
             raise config_error(source, f"optimizer.{k}", v, f"an integer from {lo} to 10000")
         sizes[k] = v
-    name = data.get("name", Path(source).stem if source else "problem")
-    if not isinstance(name, str) or not name:
-        raise config_error(source, "name", name, "a non-empty string")
+    name = check_name(data.get("name", Path(source).stem if source else "problem"), source,
+                      "name" if "name" in data else "name (the file's stem)")
     return Problem(name=name, variables=variables, objectives=tuple(objectives), lap_time_mode=mode,
                    tracks=tuple(resolved), laps=laps, pilot=pilot, constraints=constraints, pop=sizes["pop"],
                    gen=sizes["gen"], source=str(source))

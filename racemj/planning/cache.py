@@ -2,8 +2,9 @@
 
 The folder is ``$RACEMJ_CACHE_DIR`` if set, else ``$XDG_CACHE_HOME/racemj/planning``, else
 ``~/.cache/racemj/planning`` — never inside the package. An entry is ``<key>.npz`` (the
-trajectory) and ``<key>.json`` (the summary), each written atomically; the JSON is written last,
-so an entry without one is ignored.
+trajectory) and ``<key>.json`` (the summary), each written atomically, and their provenance record written
+last (:mod:`racemj.cache`: the key, the planner version, each file's checksum); an entry that is damaged,
+cut short or made by another planner version is reported in one warning line and solved again.
 """
 
 from __future__ import annotations
@@ -15,17 +16,19 @@ from pathlib import Path
 
 from .trajectory import Trajectory, read_trajectory, write_summary, write_trajectory
 
-CACHE_VERSION = 2
+CACHE_VERSION = 3
 """Bump when the formulation changes, so old entries are not reused (2: floor, pole and bar clearance,
-limits between nodes, the independent check in the summary)."""
+limits between nodes, the independent check in the summary; 3: entries carry a provenance record)."""
+CODE = f"planner v{CACHE_VERSION}"
+"""The code version an entry's record names (:mod:`racemj.cache`)."""
 
 
 def cache_dir() -> Path:
     """The planner's cache folder (see the module docstring); not created here."""
-    if os.environ.get("RACEMJ_CACHE_DIR"):
-        return Path(os.environ["RACEMJ_CACHE_DIR"])
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "racemj" / "planning"
+    from ..cache import ENV, cache_root
+
+    # $RACEMJ_CACHE_DIR holds plans at its top (as it always has); the default cache keeps them in planning/
+    return cache_root() if os.environ.get(ENV) else cache_root() / "planning"
 
 
 def track_data(track) -> dict:
@@ -43,20 +46,34 @@ def cache_key(model, track, laps: int, settings, segment: str = "flying") -> str
     return hashlib.sha256(blob.encode()).hexdigest()
 
 
+def _payload(key: str) -> tuple[str, str]:
+    return f"{key}.npz", f"{key}.json"
+
+
 def load_cached(key: str, folder: Path | None = None) -> tuple[Trajectory, dict] | None:
-    """The cached trajectory and summary for ``key``, or None."""
+    """The cached trajectory and summary for ``key``, or None (a damaged entry: after one warning line)."""
+    from ..cache import read_entry, warn
+    from ..errors import RacemjError
+
     folder = folder or cache_dir()
-    js, npz = folder / f"{key}.json", folder / f"{key}.npz"
-    if not (js.is_file() and npz.is_file()):
+    npz, js = _payload(key)
+    got = read_entry(folder, key, kind="plan", inputs=key, code=CODE, payload=(npz, js))
+    if got is None:
         return None
-    try:
-        return read_trajectory(npz), json.loads(js.read_text())
-    except Exception:  # a damaged entry is a miss, solved again and overwritten
+    try:  # the checksums matched: only an entry written wrong fails here
+        return read_trajectory(got[npz]), json.loads(got[js].read_text())
+    except (OSError, ValueError, RacemjError) as exc:
+        warn(got[npz], f"corrupt cache entry ({type(exc).__name__})")
         return None
 
 
 def store(key: str, traj: Trajectory, summary: dict, folder: Path | None = None) -> None:
-    """Write an entry (trajectory first, then the summary that marks it complete)."""
+    """Write an entry: trajectory and summary, then the record that vouches for both."""
+    from ..cache import seal_entry, unseal
+
     folder = folder or cache_dir()
-    write_trajectory(folder / f"{key}.npz", traj)
-    write_summary(folder / f"{key}.json", summary)
+    npz, js = _payload(key)
+    unseal(folder, key)
+    write_trajectory(folder / npz, traj)
+    write_summary(folder / js, summary)
+    seal_entry(folder, key, kind="plan", inputs=key, code=CODE, payload=(npz, js), made_by="the planner")

@@ -16,7 +16,11 @@ and solves again from the last answer, until every limit holds within the check'
 
 from __future__ import annotations
 
+import contextlib
 import math
+import signal
+import sys
+import threading
 from dataclasses import asdict, dataclass, replace
 
 import numpy as np
@@ -24,9 +28,78 @@ import numpy as np
 from ..conventions import GRAVITY
 from ..errors import RacemjError
 from . import dynamics as dyn
+from . import shooting as _shooting
 from .obstacles import CLEARANCE_M, FLOOR_M, Obstacles, clearance_expr, no_obstacles, segment_distance, track_obstacles
 from .route import Target, route_targets
-from .shooting import ShootingProblem, ShootingSolution, solve_shooting
+from .shooting import ShootingProblem, ShootingSolution
+
+
+@contextlib.contextmanager
+def _sigint_recorded():
+    """Yield a list that gets an entry when SIGINT arrives (Ctrl-C still raises KeyboardInterrupt as usual).
+
+    Only where Python's own handler is in place (the main thread; not where SIGINT is ignored or handled by
+    someone else)."""
+    seen: list[int] = []
+    if (threading.current_thread() is not threading.main_thread()
+            or signal.getsignal(signal.SIGINT) is not signal.default_int_handler):
+        yield seen
+        return
+
+    def record(signum, frame):
+        seen.append(signum)
+        raise KeyboardInterrupt
+
+    old = signal.signal(signal.SIGINT, record)
+    stderr = sys.stderr
+    sys.stderr = filtered = _DropInterruptWarning(stderr, seen)  # CasADi writes through Python's sys.stderr
+    try:
+        yield seen
+    finally:
+        filtered.close_held()
+        sys.stderr = stderr
+        signal.signal(signal.SIGINT, old)
+
+
+class _DropInterruptWarning:
+    """``sys.stderr`` during a solve, less CasADi's own line about a Ctrl-C (the CLI says "interrupted"): once
+    SIGINT has come, text is held line by line and the line naming ``KeyboardInterruptException`` is dropped."""
+
+    MARK = "KeyboardInterruptException"
+
+    def __init__(self, stream, seen: list) -> None:
+        self._stream, self._seen = stream, seen
+        self._held = ""
+
+    def write(self, text: str) -> int:
+        if not self._seen:
+            return self._stream.write(text)
+        self._held += text
+        *lines, self._held = self._held.split("\n")
+        for line in lines:
+            if self.MARK not in line:
+                self._stream.write(line + "\n")
+        return len(text)
+
+    def close_held(self) -> None:
+        if self._held and self.MARK not in self._held:
+            self._stream.write(self._held)
+        self._held = ""
+
+    def __getattr__(self, name):
+        return getattr(self._stream, name)
+
+
+def solve_shooting(prob: ShootingProblem, **kwargs) -> ShootingSolution:
+    """:func:`racemj.planning.shooting.solve_shooting` that keeps a Ctrl-C: CasADi turns a SIGINT during IPOPT into a
+    stopped solve (``User_Requested_Stop``, or ``NonIpopt_Exception_Thrown`` inside a function evaluation) and
+    swallows the KeyboardInterrupt, so the stage would go on (or be reported as not converged); here it is raised
+    again as soon as that solve returns."""
+    with _sigint_recorded() as seen:
+        sol = _shooting.solve_shooting(prob, **kwargs)
+    if seen:
+        raise KeyboardInterrupt
+    return sol
 
 
 @dataclass(frozen=True)

@@ -338,7 +338,7 @@ def render_lap(vehicle, track, out_path, camera: str = "fpv", size=(640, 360), f
             raise
         finally:
             renderer.close()
-        _close_writer(writer, out_path)
+        _close_writer(writer, out_path, tmp)
     still_t = None
     if still_path is not None:
         still, still_t = (obs.still, obs.still_t) if obs.still is not None else (obs.last_frame, obs.last_t)
@@ -357,12 +357,44 @@ def _open_writer(imageio, path: Path, fps: float):
                           "install it with `pip install imageio-ffmpeg` (or your system's ffmpeg)") from None
 
 
-def _close_writer(writer, path: Path) -> None:
+def _close_writer(writer, path: Path, written: Path) -> None:
+    """Close the ffmpeg writer of ``path`` (being written to ``written``) and check that the video is whole."""
     try:
         writer.close()
     except OSError as exc:  # ffmpeg died: disk full, killed
         raise RacemjError(f"-o {path}: ffmpeg could not finish the video ({str(exc).splitlines()[0]}); "
                           "check the free disk space") from None
+    # an ffmpeg that cannot write (disk full, file-size limit) exits quietly, and imageio never looks at its
+    # exit status: the file itself says whether ffmpeg finished it
+    problem = mp4_problem(written)
+    if problem:
+        raise RacemjError(f"-o {path}: ffmpeg could not finish the video ({problem}); check the free disk space "
+                          "and the file-size limit (ulimit -f)")
+
+
+def mp4_problem(path: Path) -> str | None:
+    """Why the MP4 file ``path`` is not whole, or None: its top-level boxes must tile the file exactly and
+    include ``moov``, the index ffmpeg writes last."""
+    try:
+        size = path.stat().st_size
+        kinds = set()
+        with open(path, "rb") as f:
+            pos = 0
+            while pos < size:
+                f.seek(pos)
+                head = f.read(16)
+                n = int.from_bytes(head[:4], "big") if len(head) >= 8 else -1
+                if n == 1:  # a 64-bit size follows the type
+                    n = int.from_bytes(head[8:16], "big") if len(head) == 16 else -1
+                elif n == 0:  # the last box, to the end of the file
+                    n = size - pos
+                if n < 8 or pos + n > size:
+                    return f"cut off at byte {size}"
+                kinds.add(head[4:8])
+                pos += n
+    except OSError as exc:
+        return exc.strerror or str(exc)
+    return None if b"moov" in kinds else "no moov index: cut off"
 
 
 def _expected_time(track) -> float:

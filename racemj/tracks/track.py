@@ -22,7 +22,7 @@ import numpy as np
 from ..conventions import DEG
 from ..errors import RacemjError, config_error
 from ..paths import TRACKS_DIR
-from ..yamlio import check_keys, load_yaml, number, vector
+from ..yamlio import check_keys, check_name, load_yaml, number, vector
 
 MIN_SEGMENT_M = 0.5
 """Smallest top-view distance between consecutive waypoints, m: twice eq 8's 0.25 m switch
@@ -463,7 +463,7 @@ def track_from_dict(data: dict, source: str | Path | None = None) -> Track:
     _check_stacked(wps, gates, stacked, data["waypoints"], source)
     start, yaw = _parse_start(data, wps, source)
     track = Track(
-        name=_text(data, "name", stem, source),
+        name=check_name(data.get("name", stem), source, "name" if "name" in data else "name (the file's stem)"),
         description=_text(data, "description", "", source),
         waypoints_W=_frozen(wps),
         gates=gates,

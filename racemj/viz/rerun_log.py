@@ -310,11 +310,34 @@ def _log_drone(rr, rec, sim) -> None:
                                             radii=0.008), static=True)
 
 
+RRD_MAGIC = (b"RRF0", b"RRF1", b"RRF2")
+"""The first 4 bytes of a rerun recording: rerun-sdk 0.46 writes RRF2; RRF0 and RRF1 are the older headers its
+viewer binary also names."""
+
+
+def check_recording(path: Path | str) -> Path:
+    """``path`` if it is a readable rerun recording (its first bytes are one of :data:`RRD_MAGIC`), else a
+    one-line :class:`RacemjError` saying what it is instead."""
+    path = Path(path)
+    what = "expected a .rrd written by `racemj fly --save`"
+    if not path.exists():
+        raise RacemjError(f"replay {path}: no such file ({what})")
+    if not path.is_file():
+        raise RacemjError(f"replay {path}: not a file ({what})")
+    try:
+        with path.open("rb") as f:
+            head = f.read(4)
+    except OSError as exc:
+        raise RacemjError(f"replay {path}: cannot read file ({exc.strerror})") from None
+    if head not in RRD_MAGIC:
+        found = "an empty file" if not head else f"it starts with {head!r}, not {' or '.join(map(repr, RRD_MAGIC))}"
+        raise RacemjError(f"replay {path}: not a rerun recording ({found}; {what})")
+    return path
+
+
 def replay(path: Path | str) -> int:
     """Open a saved ``.rrd`` in the rerun viewer (spawns the ``rerun`` program); returns its exit code."""
-    path = Path(path)
-    if not path.is_file():
-        raise RacemjError(f"replay {path}: no such file (expected a .rrd written by `racemj fly --save`)")
+    path = check_recording(path)
     exe = shutil.which("rerun")
     if exe is None:
         import sys
