@@ -52,12 +52,12 @@ def sim():
     return Simulator(load_vehicle("HS230"))  # an asymmetric frame: unequal arms, COM off the motor centroid
 
 
-def _with(vehicle, r_int=None, i_limit=None):
+def _with(vehicle, r_int=None, current_limit=None):
     prop = vehicle.propulsion
     if r_int is not None:
         prop = replace(prop, battery=replace(prop.battery, internal_resistance=r_int))
-    if i_limit is not None:
-        prop = replace(prop, esc=replace(prop.esc, current_limit=i_limit))
+    if current_limit is not None:
+        prop = replace(prop, esc=replace(prop.esc, current_limit=current_limit))
     return replace(vehicle, propulsion=prop)
 
 
@@ -101,7 +101,7 @@ def reference_propulsion(sim, s0, qpos, qvel):
     duty = p["idle_duty"] + (1 - p["idle_duty"]) * np.clip(s0["throttle"], 0, 1)
     w = qvel[6:10]
     ic = s0["current"]
-    v_lim = R * (p["i_limit"] - g * ic) / (1 - g) + ke * w  # motor voltage that draws exactly the limit
+    v_lim = R * (p["esc_current_limit"] - g * ic) / (1 - g) + ke * w  # motor voltage that draws exactly the limit
 
     def motors(vb):
         v = np.minimum(duty * vb, v_lim)
@@ -182,9 +182,9 @@ def generalized_forces(sim, qpos, xfrc, qfrc=None):
     return out
 
 
-@pytest.mark.parametrize("r_int, i_limit", [(0.0, 45.0), (0.03, 45.0), (0.12, 30.0), (0.3, 60.0), (0.05, 12.0)])
-def test_compiled_propulsion_step_equals_the_plain_python_reference(r_int, i_limit):
-    sim = Simulator(_with(load_vehicle("HS230"), r_int, i_limit))
+@pytest.mark.parametrize("r_int, current_limit", [(0.0, 45.0), (0.03, 45.0), (0.12, 30.0), (0.3, 60.0), (0.05, 12.0)])
+def test_compiled_propulsion_step_equals_the_plain_python_reference(r_int, current_limit):
+    sim = Simulator(_with(load_vehicle("HS230"), r_int, current_limit))
     rng = np.random.default_rng(RNG_SEED)
     for _ in range(60):
         qpos, qvel, S = _random_state(rng, sim)
@@ -441,7 +441,7 @@ def reference_cascade(k, sim, p, s, cmd, mode, qpos, qvel, pid):
         def speed(v):  # k_Q Ω² + (K_t K_e/R) Ω − K_t (V/R − i0) = 0, capped where the ESC limits the current
             c = ke * (v / R - i0)
             unlimited = 0.0 if c <= 0 else (-ke * ke / R + math.sqrt((ke * ke / R) ** 2 + 4 * kq * c)) / (2 * kq)
-            return min(unlimited, math.sqrt(max(ke * (p["i_limit"] - i0) / kq, 0.0)))
+            return min(unlimited, math.sqrt(max(ke * (p["esc_current_limit"] - i0) / kq, 0.0)))
 
         weakest = min(1.0, eff.min())  # the weakest rotor's effectiveness; inflow never raises the limits
         t_max = p["k_t"] * weakest * speed(vb) ** 2
@@ -530,7 +530,7 @@ def test_full_throttle_step_pack_voltage_is_implicit_and_does_not_ring(r_int):
 
 
 def test_esc_current_limit_holds_at_full_throttle():
-    sim = Simulator(_with(load_vehicle("SY250"), i_limit=25.0))
+    sim = Simulator(_with(load_vehicle("SY250"), current_limit=25.0))
     sim.reset((0, 0, 20))
     sim.set_command(Mode.THROTTLE, (1, 1, 1, 1))
     assert sim.step(300) == 0

@@ -639,7 +639,7 @@ def _with_torque_authority(sim, base: CascadeGains, *, yaw: bool = False) -> Cas
     if not hasattr(sim, "trim"):
         sim.reset()
     p = sim.P[0]
-    speed = [max_steady_speed(v, p["i_limit"], p["k_e"], p["r_motor"], p["i_no_load"], p["k_q"])
+    speed = [max_steady_speed(v, p["esc_current_limit"], p["k_e"], p["r_motor"], p["i_no_load"], p["k_q"])
              for v in (p["idle_duty"] * sim.trim.vbatt, sim.trim.vbatt)]
     t_min, t_max = (p["k_t"] * w * w for w in speed)
     tau = torque_authority(sim.mixer, float(sim.trim.thrust.sum()), t_min, t_max)

@@ -121,6 +121,7 @@ def cmd_inspect(args) -> int:
 def cmd_thrust_curve(args) -> int:
     import numpy as np
 
+    from ..conventions import GRAVITY
     from ..physics.steady import steady_rotor
     from ..vehicle import load_vehicle
 
@@ -138,7 +139,7 @@ def cmd_thrust_curve(args) -> int:
     u = np.linspace(0.0, 1.0, 11)
     s = steady_rotor(u, volts, v.propulsion)
     rows = [[f"{ui * 100:.0f}", f"{s.omega[k] * 60 / (2 * np.pi):.0f}", f"{s.thrust[k]:.2f}",
-             f"{s.thrust[k] / 9.81 * 1e3:.0f}", f"{s.motor_current[k]:.2f}", f"{s.supply_current[k]:.2f}"]
+             f"{s.thrust[k] / GRAVITY * 1e3:.0f}", f"{s.motor_current[k]:.2f}", f"{s.supply_current[k]:.2f}"]
             for k, ui in enumerate(u)]
     print(f"{v.name}: static thrust per motor at a {volts:.2f} V supply (held)")
     print(_table(rows, ["throttle %", "rpm", "thrust N", "thrust g", "motor A", "supply A"]))

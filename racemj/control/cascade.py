@@ -92,8 +92,8 @@ def thrust_limits(p, s, qvel) -> tuple[float, float]:
     eff = 1.0
     for j in range(4):
         eff = min(eff, thrust_effectiveness(p, s, qvel[6 + j], j))
-    w_max = max_steady_speed(vbatt, p.i_limit, p.k_e, p.r_motor, p.i_no_load, p.k_q)
-    w_min = max_steady_speed(p.idle_duty * vbatt, p.i_limit, p.k_e, p.r_motor, p.i_no_load, p.k_q)
+    w_max = max_steady_speed(vbatt, p.esc_current_limit, p.k_e, p.r_motor, p.i_no_load, p.k_q)
+    w_min = max_steady_speed(p.idle_duty * vbatt, p.esc_current_limit, p.k_e, p.r_motor, p.i_no_load, p.k_q)
     return p.k_t * eff * w_min * w_min, p.k_t * eff * w_max * w_max
 
 

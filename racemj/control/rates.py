@@ -143,7 +143,9 @@ class RatesProfile:
         roll_expo, pitch_expo, yaw_expo: expo × 100, 0–100.
         roll_rate_limit, pitch_rate_limit, yaw_rate_limit: setpoint limit, °/s, 200–1998.
         airmode: Betaflight airmode (full roll/pitch/yaw authority at any throttle).
-        dshot_idle_value: digital idle, 0.01 % of the motor range (550 → 5.5 %), 0–2000.
+        dshot_idle_value: digital idle, 0.01 % of the motor range (550 → 5.5 %), 0–2000. In a stick flight
+            it is the one idle: it replaces the ESC's ``esc.idle_duty``, never stacks on it
+            (:mod:`racemj.envs.sticks`).
         tpa_mode: ``"D"`` (attenuate only the D term, Betaflight's default) or ``"PD"``.
         tpa_rate: attenuation at full throttle, %, 0–100.
         tpa_breakpoint: throttle where attenuation starts, µs (1000–2000 stick), 750–2250.
@@ -187,6 +189,18 @@ class RatesProfile:
     def rate_limit_dps(self) -> np.ndarray:
         """Setpoint limit per Betaflight axis, °/s, shape (3,)."""
         return np.array([self.roll_rate_limit, self.pitch_rate_limit, self.yaw_rate_limit], dtype=float)
+
+    @property
+    def full_stick_rate_B(self) -> np.ndarray:
+        """Body-rate magnitude at full stick about x_B, y_B, z_B (roll, pitch, yaw), rad/s, shape (3,).
+
+        Betaflight's actual rate at stick ±1, ``max(M, C)`` (:func:`betaflight_actual`, within its 1998 °/s
+        setpoint limit), within the axis's ``rate_limit``: the most a pilot on this profile can command, and the
+        planner's body-rate limit (:data:`racemj.planning.model.BETAFLIGHT_MAX_RATE` is the default profile's).
+        """
+        dps = np.minimum(np.abs(betaflight_actual_array(1.0, self.center_dps, self.max_dps, self.expo)),
+                         self.rate_limit_dps)
+        return np.array([math.radians(float(x)) for x in dps])
 
     @property
     def idle_fraction(self) -> float:

@@ -25,6 +25,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..conventions import GRAVITY
+
 N_FEATURES = 13
 N_ACTIONS = 4
 RATE_SCALE = 6.0
@@ -108,7 +110,7 @@ def cem(venv, *, iterations: int = 30, elite: int = 4, seed: int = 0, episode_s:
         noise_floor: float = 0.05, log=None) -> CEMResult:
     """Cross-entropy method on the linear policy; ``venv.num_envs`` candidates per iteration (even)."""
     core = venv.cores[0]
-    weight_n = core.sim.geometry.mass * 9.80665
+    weight_n = core.sim.geometry.mass * GRAVITY
     yaw0 = core.track.start_yaw
     max_steps = round(episode_s / (core.control_steps * core.sim.dt))
     n = venv.num_envs
@@ -141,7 +143,7 @@ def cem(venv, *, iterations: int = 30, elite: int = 4, seed: int = 0, episode_s:
 def evaluate(venv, weights: np.ndarray, seed: int, episode_s: float) -> tuple[float, np.ndarray]:
     """Mean return and gates passed per sub-environment of one policy ``weights`` (4, F) from seeds seed + i."""
     core = venv.cores[0]
-    weight_n = core.sim.geometry.mass * 9.80665
+    weight_n = core.sim.geometry.mass * GRAVITY
     max_steps = round(episode_s / (core.control_steps * core.sim.dt))
     n = venv.num_envs
     obs, _ = venv.reset(seed=seed)

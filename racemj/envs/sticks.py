@@ -15,18 +15,22 @@ Angle (Betaflight "angle" mode) — ``Mode.ATTITUDE``:
 
 Throttle → collective (the one definition)
 ------------------------------------------
-Betaflight sends the ESCs ``u = idle + (1 − idle)·t`` for throttle stick ``t ∈ [0, 1]`` (digital idle,
-``dshot_idle_value`` of the rates profile, 5.5 %; airmode's throttle shift and the PID mix come on top).
-We command the collective thrust that those four ESC commands give *in steady state* at the present pack
-voltage ``V_b`` (the simulator's last-step terminal voltage), through the one steady motor model
-(:mod:`racemj.physics.steady`, with the ESC current limit)::
+Betaflight sends the ESCs ``d = idle + (1 − idle)·t`` for throttle stick ``t ∈ [0, 1]``: its digital idle
+(``dshot_idle_value`` of the rates profile, 5.5 %) is the floor of the motor output, and a DShot ESC turns that
+command into duty with no offset of its own (airmode's throttle shift and the PID mix come on top). So in a stick
+flight the digital idle *replaces* the ESC's idle duty (the vehicle's ``esc.idle_duty``, 5.7 %, fitted to the bench,
+where the ESC stands in for the firmware's idle); the two never stack: :class:`StickCommander` sets the simulator's
+ESC idle to the profile's (:meth:`racemj.sim.simulator.Simulator.set_esc_idle`), and a zero throttle stick gives
+the motors exactly the digital idle. We command the collective thrust that those four duties give *in steady
+state* at the present pack voltage ``V_b`` (the simulator's last-step terminal voltage), through the one steady
+motor model (:mod:`racemj.physics.steady`, with the ESC current limit)::
 
-    V_m = V_b (d_esc + (1 − d_esc) u),   Ω = max_steady_speed(V_m, I_lim),   T = 4 k_T Ω²
+    V_m = V_b (idle + (1 − idle) t),   Ω = max_steady_speed(V_m, I_lim),   T = 4 k_T Ω²
 
 so ``t = 0`` is the idle thrust (props keep spinning), ``t = 1`` the full-throttle thrust ``T_max(V_b)``,
-and since the cascade inverts the same model (:func:`racemj.physics.steady.throttle_for_thrust`), a held
-stick ``t`` in hover-free steady flight puts ``u`` on every ESC, as Betaflight would. A sagging pack lowers
-``T`` at a given stick, as it does on a real quad. :func:`collective_to_throttle` is the inverse.
+and since the cascade inverts the same model (:func:`racemj.physics.steady.throttle_for_thrust`, with the same
+idle), a held stick ``t`` in hover-free steady flight puts ``u = t`` on every ESC, as Betaflight would. A sagging
+pack lowers ``T`` at a given stick, as it does on a real quad. :func:`collective_to_throttle` is the inverse.
 
 Replay: :func:`fly_sticks` steps the simulator one stick period per compiled call (``sim.step(n)``,
 ``n`` physics steps per stick sample: Python runs per stick sample, never per physics step) and detects
@@ -68,41 +72,41 @@ STICK_MODES = ("acro", "angle")
 
 @hot
 def throttle_to_collective(throttle: float, idle: float, vbatt: float, k_t: float, k_q: float, k_e: float,
-                           r: float, i_nl: float, esc_idle: float, i_limit: float) -> float:
+                           r: float, i_nl: float, current_limit: float) -> float:
     """Collective thrust, N, of throttle stick ``throttle`` ∈ [0, 1] (see module docstring).
 
     Args:
-        throttle: stick, clamped to [0, 1]. idle: Betaflight digital idle fraction. vbatt: pack voltage, V.
+        throttle: stick, clamped to [0, 1]. idle: Betaflight digital idle fraction, the one idle of a stick
+            flight (motor duty ``idle + (1 − idle)·t``). vbatt: pack voltage, V.
         k_t, k_q: propeller coefficients. k_e: V·s/rad. r: motor resistance, Ω. i_nl: no-load current, A.
-        esc_idle: the ESC's idle duty. i_limit: ESC current limit, A.
+        current_limit: ESC current limit, A.
     """
     t = min(max(throttle, 0.0), 1.0)
-    u = idle + (1.0 - idle) * t
-    v_m = max(vbatt, 0.0) * (esc_idle + (1.0 - esc_idle) * u)
-    w = max_steady_speed(v_m, i_limit, k_e, r, i_nl, k_q)
+    v_m = max(vbatt, 0.0) * (idle + (1.0 - idle) * t)
+    w = max_steady_speed(v_m, current_limit, k_e, r, i_nl, k_q)
     return 4.0 * k_t * w * w
 
 
 @hot
 def collective_to_throttle(collective: float, idle: float, vbatt: float, k_t: float, k_q: float, k_e: float,
-                           r: float, i_nl: float, esc_idle: float) -> float:
+                           r: float, i_nl: float) -> float:
     """Throttle stick ∈ [0, 1] whose :func:`throttle_to_collective` is ``collective`` (N), clipped."""
-    u = throttle_for_thrust(0.25 * collective, max(vbatt, 1e-3), k_t, k_q, k_e, r, i_nl, esc_idle)
-    return min(max((u - idle) / (1.0 - idle), 0.0), 1.0)
+    t = throttle_for_thrust(0.25 * collective, max(vbatt, 1e-3), k_t, k_q, k_e, r, i_nl, idle)
+    return min(max(t, 0.0), 1.0)
 
 
 class ThrottleMap:
-    """The throttle map of one simulator's propulsion and a rates profile's digital idle."""
+    """The throttle map of one simulator's propulsion and a rates profile's digital idle (the one idle)."""
 
     def __init__(self, sim, profile: RatesProfile) -> None:
         p = sim.P[0]
         self.idle = profile.idle_fraction
-        self.k = tuple(float(p[k]) for k in ("k_t", "k_q", "k_e", "r_motor", "i_no_load", "idle_duty"))
-        self.i_limit = float(p["i_limit"])
+        self.k = tuple(float(p[k]) for k in ("k_t", "k_q", "k_e", "r_motor", "i_no_load"))
+        self.current_limit = float(p["esc_current_limit"])
 
     def collective(self, throttle: float, vbatt: float) -> float:
         """Collective thrust, N, of throttle stick ``throttle`` at pack voltage ``vbatt`` (V)."""
-        return throttle_to_collective(throttle, self.idle, vbatt, *self.k, self.i_limit)
+        return throttle_to_collective(throttle, self.idle, vbatt, *self.k, self.current_limit)
 
     def throttle(self, collective: float, vbatt: float) -> float:
         """Throttle stick for collective thrust ``collective`` (N) at pack voltage ``vbatt`` (V)."""
@@ -111,6 +115,9 @@ class ThrottleMap:
 
 class StickCommander:
     """Turns one stick sample into the simulator's command (acro: ``Mode.RATE``, angle: ``Mode.ATTITUDE``).
+
+    It sets the simulator's ESC idle to the profile's digital idle (:meth:`Simulator.set_esc_idle`, before the
+    run's reset): in a stick flight Betaflight's idle replaces the ESC's own, never stacks on it (module docstring).
 
     Args:
         sim: the :class:`racemj.sim.simulator.Simulator`.
@@ -127,6 +134,7 @@ class StickCommander:
             raise config_error("--angle-limit", "angle_limit_deg", angle_limit_deg, "degrees in (0, 90)")
         self.sim = sim
         self.profile = profile or default_rates()
+        sim.set_esc_idle(self.profile.idle_fraction)  # the firmware's idle is the one idle of a stick flight
         self.rates = self.profile.as_array()
         self.mode = mode
         self.angle_limit = math.radians(angle_limit_deg)

@@ -34,9 +34,9 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from ..control.attitude import tilt_acceleration_limit
 from ..jit import hot
 from ..tracks.track import GATE_CX, GATE_CY, GATE_CZ, GATE_HAS, GATE_HEIGHT, GATE_WIDTH, GATE_YAW, Track
-from ..conventions import GRAVITY
 from .laws import (
     CROSS_NONE,
     CROSS_OPENING,
@@ -222,7 +222,7 @@ def pilot_step(px: float, py: float, pz: float, prev_px: float, prev_py: float, 
         vy = (py - prev_py) / dt
         tilt = envelope_tilt(math.sqrt(vx * vx + vy * vy), params[P_THRUST_ACCEL0], params[P_THRUST_ACCEL1],
                              params[P_THRUST_ACCEL2], params[P_THRUST_MARGIN])
-        accel = min(accel, GRAVITY * math.tan(tilt))
+        accel = min(accel, tilt_acceleration_limit(tilt))
     if holding:
         v_profile = min(v_profile, params[P_HOLD_GAIN] * dist)  # a position loop near the hold point
     speed = min(v_profile, out[OUT_SPEED] + accel * dt)

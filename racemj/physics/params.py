@@ -256,6 +256,12 @@ def propeller_from_size(diameter: float, pitch: float, solidity: float = DEFAULT
 
 
 # --------------------------------------------------------------------------------------------
+DEFAULT_CURRENT_LIMIT = 45.0
+"""Default ESC current limit per motor (step mean), A: racing 2207 motors are sold with peak ratings of about
+40–55 A for a few seconds and racing ESCs are rated 35–60 A per motor (racer-5in.md, "Real 5-inch racing"); the
+bench's full static throttle draws 34.2 A, under the limit, so the bench rows are unaffected."""
+
+
 @dataclass(frozen=True)
 class EscParams:
     """Average-value ESC: duty ``d = d_idle + (1 − d_idle) u`` for throttle command ``u ∈ [0, 1]``.
@@ -269,7 +275,7 @@ class EscParams:
     """
 
     idle_duty: float
-    current_limit: float = 45.0
+    current_limit: float = DEFAULT_CURRENT_LIMIT
 
     def __post_init__(self) -> None:
         _in_range(self.idle_duty, "esc.idle_duty", 0.0, 0.3, "a number in [0, 0.3]")
@@ -280,10 +286,7 @@ class EscParams:
 # value) gives d_idle = 0.0566, R = 0.1120 Ω, k_T = 1.402e-6, k_Q = 1.539e-8. A pure V = u·V_batt
 # ESC (d_idle = 0) cannot fit both rows: its best fit misses the 50 % row by −6.4 % rpm and −9.9 %
 # current, and with the 100 %-row R and k_Q it predicts 6.7 A instead of 8.04 A at 50 %.
-# Current limit 45 A per motor: racing 2207 motors are sold with peak ratings of about 40–55 A for a
-# few seconds and racing ESCs are rated 35–60 A per motor (racer-5in.md, "Real 5-inch racing"); the
-# bench's full static throttle draws 34.2 A, under the limit, so the bench rows are unaffected.
-DEFAULT_ESC = EscParams(idle_duty=0.057, current_limit=45.0)
+DEFAULT_ESC = EscParams(idle_duty=0.057, current_limit=DEFAULT_CURRENT_LIMIT)
 
 
 # --------------------------------------------------------------------------------------------
@@ -296,6 +299,14 @@ LIPO_OCV_CURVE: tuple[tuple[float, float], ...] = (
     (0.60, 3.87), (0.65, 3.91), (0.70, 3.95), (0.75, 3.98), (0.80, 4.02), (0.85, 4.08),
     (0.90, 4.11), (0.95, 4.15), (1.00, 4.20),
 )
+
+
+DEFAULT_CUTOFF_CELL_VOLTAGE = 3.0
+"""Default loaded cell voltage below which the pack counts as flat, V per cell: the usual racing cut-off under load
+(chargers and OSDs warn at 3.3–3.5 V rested)."""
+DEFAULT_CUTOFF_HOLD = 0.5
+"""Default time the loaded voltage must stay under the cut-off to end a run, s (sag spikes in a punch-out are
+shorter)."""
 
 
 @dataclass(frozen=True)
@@ -319,8 +330,8 @@ class BatteryParams:
     capacity: float
     internal_resistance: float
     ocv_curve: tuple[tuple[float, float], ...] = field(default=LIPO_OCV_CURVE)
-    cutoff_cell_voltage: float = 3.0
-    cutoff_hold: float = 0.5
+    cutoff_cell_voltage: float = DEFAULT_CUTOFF_CELL_VOLTAGE
+    cutoff_hold: float = DEFAULT_CUTOFF_HOLD
 
     def __post_init__(self) -> None:
         if isinstance(self.cells, bool) or not isinstance(self.cells, (int, np.integer)) or self.cells < 1:
@@ -373,8 +384,8 @@ DEFAULT_BATTERY = BatteryParams(
     internal_resistance=0.030,  # ~7.5 mΩ/cell as chargers report for fresh 100C packs, plus XT60 and leads;
                                 # the bench supply itself showed ~46 mΩ (15.74 → 14.53 V over 8 → 34 A)
     ocv_curve=LIPO_OCV_CURVE,
-    cutoff_cell_voltage=3.0,    # the usual racing cut-off under load (chargers and OSDs warn at 3.3–3.5 V rested)
-    cutoff_hold=0.5,
+    cutoff_cell_voltage=DEFAULT_CUTOFF_CELL_VOLTAGE,
+    cutoff_hold=DEFAULT_CUTOFF_HOLD,
 )
 
 

@@ -19,16 +19,18 @@ from pathlib import Path
 import numpy as np
 
 from ..physics.steady import sagged_full_throttle_voltage  # noqa: F401  (re-exported: the planner's voltage)
+from ..control.rates import RatesProfile, default_rates
 from ..conventions import AIR_DENSITY, GRAVITY
 from ..errors import RacemjError, config_error
 
 PLANNING_SOC = 0.5
 """State of charge at which the planner's thrust limit is computed: mid-race, –."""
 
-BETAFLIGHT_MAX_RATE = math.radians(670.0)
-"""Default body-rate limit on every axis, rad/s: Betaflight's default "actual" rates 7/67/0 give a
-670 °/s full-stick rate (``fc/rc.c`` applyActualRates, quoted in reference/racing-limits.md); a
-pilot on default rates cannot command more."""
+BETAFLIGHT_MAX_RATE = float(np.max(default_rates().full_stick_rate_B))
+"""Default body-rate limit, rad/s: the full-stick rate of the shipped rates profile
+(:data:`racemj.control.rates.DEFAULT_RATES_FILE`, :attr:`RatesProfile.full_stick_rate_B`, computed from it, never
+re-typed): Betaflight's default "actual" rates 7/67/0 give 670 °/s on every axis (``fc/rc.c`` applyActualRates,
+quoted in reference/racing-limits.md); a pilot on default rates cannot command more."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -165,8 +167,8 @@ def fit_thrust_inflow(omega: float, propulsion, rho: float = AIR_DENSITY) -> tup
     return float(c0), float(c1), float(c2)
 
 
-def quad_model_from_vehicle(vehicle, *, soc: float = PLANNING_SOC,
-                            rate_max_B=(BETAFLIGHT_MAX_RATE,) * 3) -> QuadModel:
+def quad_model_from_vehicle(vehicle, *, soc: float = PLANNING_SOC, rate_max_B=None,
+                            rates: RatesProfile | None = None) -> QuadModel:
     """The planner's model of a :class:`racemj.vehicle.Vehicle`.
 
     Mass, inertia, rotor positions (made relative to the computed centre of mass), spins and the
@@ -180,12 +182,17 @@ def quad_model_from_vehicle(vehicle, *, soc: float = PLANNING_SOC,
     Args:
         vehicle: the airframe and its propulsion.
         soc: battery state of charge for the thrust limit, –.
-        rate_max_B: body-rate limits, rad/s (default: Betaflight's default 670 °/s, see
-            :data:`BETAFLIGHT_MAX_RATE`).
+        rate_max_B: body-rate limits, rad/s, shape (3,) (default: the full-stick rates of ``rates``).
+        rates: the rates profile in force (default: the shipped one, whose full-stick rate is
+            :data:`BETAFLIGHT_MAX_RATE`); its :attr:`RatesProfile.full_stick_rate_B` bounds the planned body rates.
     """
     from ..physics.steady import rotor_time_constant, steady_rotor
     from ..sim.simulator import compile_model, drone_radius, read_geometry
 
+    if rate_max_B is None:
+        rate_max_B = (rates if rates is not None else default_rates()).full_stick_rate_B
+    elif rates is not None:
+        raise RacemjError("quad_model_from_vehicle: give rate_max_B or rates, not both")
     geo = read_geometry(compile_model(vehicle))
     prop = vehicle.propulsion
     v = sagged_full_throttle_voltage(prop, soc)

@@ -82,7 +82,7 @@ def propulsion_step(p, s, qpos, qvel, xfrc, qfrc, ctrl, soc_table, volt_table) -
     dt = p.dt
     # battery ⇄ ESCs ⇄ motors, closed implicitly over the step (physics.powertrain)
     vbatt, ibatt = powertrain_step_weighted(s.throttle, qvel[6:10], s.current, s.soc, soc_table, volt_table,
-                                            p.cells, p.r_int, p.idle_duty, p.i_limit, p.k_e, p.r_motor,
+                                            p.cells, p.r_int, p.idle_duty, p.esc_current_limit, p.k_e, p.r_motor,
                                             p.motor_decay, p.motor_mean_weight, s.current_mean, s.vmotor,
                                             s.esc_limited)
     s.vbatt = vbatt

@@ -114,7 +114,8 @@ PARAMS = _r(
     ("motor_mean_weight", (), "–", "(1 − e^{−h})/h, h = dt R/L: the initial current's weight in the step mean"),
     ("i_no_load", (), "A", "motor no-load current"),
     ("idle_duty", (), "–", "ESC duty at zero throttle"),
-    ("i_limit", (), "A", "ESC current limit per motor (step mean)"),
+    ("esc_current_limit", (), "A", "ESC current limit per motor (step mean); EscParams.current_limit, "
+     "YAML esc.current_limit_a (not the PID integrator limit, PIDGains.i_limit)"),
     ("cells", (), "–", "cells in series", "i8"),
     ("capacity", (), "C", "pack capacity"),
     ("r_int", (), "Ω", "pack internal resistance"),
