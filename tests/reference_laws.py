@@ -13,7 +13,7 @@ Only layouts (the indices of a gains or state row, a record's field names) and d
 * :func:`quaternion_attitude_reference` — the velocity and pilot modes' tilt-first quaternion attitude loop
   (``attitude_law`` 1, :func:`racemj.control.cascade.quaternion_attitude_tick`).
 * :func:`waypoint_pilot_reference` — one tick of the waypoint pilot with every option the limit pilot uses
-  (:mod:`racemj.guidance.pilot`, :mod:`racemj.guidance.limit`).
+  (:mod:`racemj.guidance.pilot`, :mod:`racemj.guidance.envelope`).
 * :func:`tracker_reference` — one tick of the optimal pilot's trajectory tracker (:mod:`racemj.guidance.tracking`).
 """
 

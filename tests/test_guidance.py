@@ -377,16 +377,16 @@ def test_altitude_reference_follows_the_leg_between_waypoint_altitudes():
 def limit_run():
     """SY250's limit pilot on ``split_s`` (stacked gates, oblique gates, climbs: every branch of the law) with the
     targets, turn speeds and stacked flags its run flies with."""
-    from racemj.guidance.limit import derive_limits, limit_gains, limit_pilot
+    from racemj.guidance.envelope import derive_limits, envelope_gains, envelope_pilot
     from racemj.sim.models import gains_for
     from racemj.sim.simulator import Simulator
     from racemj.vehicle import load_vehicle
 
     vehicle = load_vehicle("SY250")
     gains = gains_for(vehicle)
-    params = limit_pilot(vehicle, gains)
+    params = envelope_pilot(vehicle, gains)
     track = load_track("split_s")
-    sim = Simulator(vehicle, gains=limit_gains(vehicle, gains), pilot=params, track=track)
+    sim = Simulator(vehicle, gains=envelope_gains(vehicle, gains), pilot=params, track=track)
     return track, params, sim, derive_limits(vehicle, gains).brake_drag
 
 

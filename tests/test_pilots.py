@@ -7,7 +7,7 @@ import pytest
 
 from racemj.conventions import GRAVITY
 from racemj.errors import RacemjError
-from racemj.guidance.limit import BRAKE_SHARE, THRUST_MARGIN, derive_limits, limit_gains, limit_pilot
+from racemj.guidance.envelope import BRAKE_SHARE, THRUST_MARGIN, derive_limits, envelope_gains, envelope_pilot
 from racemj.guidance.select import check_pilot
 from racemj.sim.models import gains_for
 from racemj.sim.runner import fly
@@ -26,11 +26,11 @@ def test_limit_parameters_follow_thrust_to_weight_closed_form():
         assert d.a_horizontal == pytest.approx(math.sqrt(a_t ** 2 - GRAVITY ** 2), rel=1e-12)
         tilt = math.acos(GRAVITY / (THRUST_MARGIN * a_t))  # what the thrust supports, no fixed cap
         assert d.tilt_limit == pytest.approx(tilt, rel=1e-9)
-        p = limit_pilot(v, g)
+        p = envelope_pilot(v, g)
         assert p.accel == pytest.approx(GRAVITY * math.tan(d.tilt_limit), rel=1e-12)
         assert p.brake_decel == pytest.approx(BRAKE_SHARE * p.accel, rel=1e-12)
         assert p.thrust_margin == THRUST_MARGIN and p.thrust_accel0 == pytest.approx(a_t, rel=1e-12)
-        assert limit_gains(v, g).max_tilt == pytest.approx(d.tilt_limit)
+        assert envelope_gains(v, g).max_tilt == pytest.approx(d.tilt_limit)
     # the heavier frame (SY250, 578 g vs SY200, 567 g; same motors) has the lower T/W and horizontal acceleration
     heavy, light = derive_limits(load_vehicle("SY250"), gains_for(load_vehicle("SY250"))), \
         derive_limits(load_vehicle("SY200"), gains_for(load_vehicle("SY200")))
@@ -84,7 +84,7 @@ def test_paper_pilot_square_lap_is_the_python_reference_pilots():
 def test_limit_pilot_square_current():
     v = load_vehicle("SY250")
     g = gains_for(v)
-    r = fly(v, load_track("square"), gains=limit_gains(v, g), pilot=limit_pilot(v, g)).result
+    r = fly(v, load_track("square"), gains=envelope_gains(v, g), pilot=envelope_pilot(v, g)).result
     assert r.status == ExitStatus.COMPLETED and r.gate_misses == 0
     assert r.mean_current_a >= 25.0  # issue 13: real racing draws 30-50 A
     assert r.peak_current_a <= 1.05 * v.propulsion.esc.current_limit
@@ -133,10 +133,10 @@ def test_limit_pilot_oblique_settings_leave_flat_racing_line():
     # change a turn-entry speed there (the flat tracks' limit-pilot laps were identical before and after, 75 of 75)
     from dataclasses import replace
 
-    from racemj.guidance.limit import racing_targets
+    from racemj.guidance.envelope import racing_targets
 
     v = load_vehicle("SY250")
-    p = limit_pilot(v, gains_for(v))
+    p = envelope_pilot(v, gains_for(v))
     plain = replace(p, oblique_entry=0.0, oblique_aim_offset=0.0)
     for name in ("square", "cross"):
         t = load_track(name)
@@ -158,7 +158,7 @@ def test_limit_pilot_split_s(name):
     # deceleration, every frame struck gate 2's pole. NSY250: the slowest velocity loop of the 15 seed frames.
     v = load_vehicle(name)
     g = gains_for(v)
-    r = fly(v, load_track("split_s"), gains=limit_gains(v, g), pilot=limit_pilot(v, g)).result
+    r = fly(v, load_track("split_s"), gains=envelope_gains(v, g), pilot=envelope_pilot(v, g)).result
     assert r.status == ExitStatus.COMPLETED and r.gate_misses == 0
     assert r.peak_current_a <= 1.05 * v.propulsion.esc.current_limit
     paper = fly(v, load_track("split_s")).result  # the same frame under the paper pilot, flown here
@@ -192,8 +192,8 @@ def _tilt_deg(sim: Simulator) -> float:
 def test_limit_pilot_flies_the_quaternion_attitude_loop_and_the_paper_pilot_the_zyx_one():
     v = load_vehicle("SY250")
     g = gains_for(v)
-    assert limit_pilot(v, g).quaternion_attitude == 1.0
-    assert Simulator(v, gains=limit_gains(v, g), pilot=limit_pilot(v, g)).P[0]["attitude_law"] == 1
+    assert envelope_pilot(v, g).quaternion_attitude == 1.0
+    assert Simulator(v, gains=envelope_gains(v, g), pilot=envelope_pilot(v, g)).P[0]["attitude_law"] == 1
     assert Simulator(v).P[0]["attitude_law"] == 0  # the paper pilot (Tables 12-14) keeps its cascade
 
 

@@ -103,7 +103,7 @@ def test_optimal_pilot_flies_the_plan_within_10_percent(tiny_optimal):
     q = pilot.reference[:, REF_QW:REF_QZ + 1]
     assert np.allclose(np.linalg.norm(q, axis=1), 1.0) and np.all(np.sum(q[1:] * q[:-1], axis=1) > 0.0)
     assert r.status == ExitStatus.COMPLETED and r.gate_misses == 0
-    ratio = r.extra["lap_over_optimal"]
+    ratio = r.extra["lap_over_reference"]
     assert 0.9 < ratio < 1.10  # issue 13: within 10 % of the optimal lap
     # tracking error (measured 2-core box: RMS ~0.05 m, max ~0.15 m): well inside the gate margin it was planned with
     assert r.extra["tracking_rms_m"] < 0.15 and r.extra["tracking_max_m"] < 0.3

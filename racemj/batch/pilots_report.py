@@ -19,11 +19,12 @@ from pathlib import Path
 
 import numpy as np
 
-PILOT_ORDER = ("optimal", "limit", "paper")
+PILOT_ORDER = ("optimal", "limit", "envelope", "paper")
 FULL_THROTTLE = 0.98
 """Throttle at or above which a motor counts as at full throttle, –."""
 RATE_NEAR_LIMIT = 0.9
-"""Share of the Betaflight full-stick rate (670 °/s) from which a leg counts as rate-limited, –."""
+"""Share of the Betaflight full-stick rate (:data:`racemj.planning.model.BETAFLIGHT_MAX_RATE`) from which a leg
+counts as rate-limited, –."""
 REASON_SHARE = 0.2
 """Share of a leg's time at full throttle / in the ESC limit / with the mixer saturated that names the reason, –."""
 
@@ -62,7 +63,7 @@ def group_runs(rows: list[dict]) -> dict:
 
 def _airframe_limits(frames: list[str]) -> dict:
     """Thrust-to-weight at the sagged voltage and roll/yaw inertia of each seed airframe (for the figure)."""
-    from ..guidance.limit import derive_limits
+    from ..guidance.envelope import derive_limits
     from ..sim.models import compile_model, gains_for
     from ..sim.simulator import read_geometry
     from ..vehicle import load_vehicle
@@ -74,13 +75,13 @@ def _airframe_limits(frames: list[str]) -> dict:
             d = derive_limits(v, gains_for(v))
             g = read_geometry(compile_model(v))
             out[a] = {"tw": d.thrust_to_weight, "ixx": float(g.inertia_B[0, 0]), "izz": float(g.inertia_B[2, 2]),
-                      "i_limit": float(v.propulsion.esc.current_limit)}
+                      "esc_current_limit": float(v.propulsion.esc.current_limit)}
         except Exception:  # a user airframe that cannot be loaded by name: left out of the figure
             continue
     return out
 
 
-def _leg_reasons(tr: dict, passes: list[float], i_limit: float) -> list[dict]:
+def _leg_reasons(tr: dict, passes: list[float], esc_current_limit: float) -> list[dict]:
     """Per leg (between consecutive passes): share of time at full throttle, in the ESC limit, with the mixer
     saturated, and the largest body rate (rad/s)."""
     t = tr["t"]
@@ -93,7 +94,8 @@ def _leg_reasons(tr: dict, passes: list[float], i_limit: float) -> list[dict]:
         if not np.any(sel):
             out.append({"full": 0.0, "esc": 0.0, "sat": 0.0, "rate": 0.0})
             continue
-        out.append({"full": float(np.mean(thr[sel] >= FULL_THROTTLE)), "esc": float(np.mean(cur[sel] >= 0.99 * i_limit)),
+        out.append({"full": float(np.mean(thr[sel] >= FULL_THROTTLE)),
+                    "esc": float(np.mean(cur[sel] >= 0.99 * esc_current_limit)),
                     "sat": float(np.mean(tr["saturated"][sel] > 0.5)), "rate": float(np.max(rate[sel]))})
     return out
 
@@ -179,8 +181,11 @@ def pilot_sections(sweep: Path, rows: list[dict], frames: list[str], tracks: lis
           "The **optimal** pilot tracks a time-optimal plan of the airframe (`racemj.guidance.tracking`, planned at "
           "90 % thrust, the drone's radius + 0.2 m clear of every pole and bar, above the 0.5 m floor, thrust and "
           "body rates held between nodes); its reference lap is the plan's lap (`optimal_lap_s`). The **limit** pilot "
-          "is the paper's nose-at-target pilot with every limit derived from the airframe's envelope, no plan "
-          "(`racemj.guidance.limit`). The **paper** pilot is the paper's (Tables 12–14 above). "
+          "tracks its own racing line with the same tracker and margins: a quasi-steady lap-time simulation along a "
+          "path through the gates, searched in seconds, no plan (`racemj.guidance.limit`, `racemj.guidance.line`). "
+          "The **envelope** pilot, where flown, is the paper's nose-at-target pilot with every limit from the "
+          "airframe's envelope, no line (`racemj.guidance.envelope`). The **paper** pilot is the paper's (Tables "
+          "12–14 above). "
           + (f"Each cell: mean ± standard deviation over the completed seeds (completed/flown)." if seeds > 1 else
              "One run per cell (seed 0).")]
     long_rows = []
@@ -249,7 +254,7 @@ def pilot_sections(sweep: Path, rows: list[dict], frames: list[str], tracks: lis
         within = sum(r <= 1.0 + LIMIT_OVER_OPTIMAL_GOAL for r in ratios)
         md += ["", "### Limit pilot's lap over the optimal pilot's", "",
                f"{len(ratios)} cells flown by both: {min(ratios):.2f}–{max(ratios):.2f}; {within} within the goal of "
-               f"{100 * LIMIT_OVER_OPTIMAL_GOAL:.0f} % (the limit pilot flies without a plan).", "",
+               f"{100 * LIMIT_OVER_OPTIMAL_GOAL:.0f} % (the limit pilot flies its own racing line, not a plan).", "",
                _md_table(["airframe", *tracks], r_rows)]
         _write_csv(sweep / "tables" / "limit_over_optimal.csv", ["airframe", *tracks], r_rows)
 
@@ -317,18 +322,21 @@ def pilot_sections(sweep: Path, rows: list[dict], frames: list[str], tracks: lis
             n_wp = len(sb.get("segments") or [])
             pb, pw = sb["pass_times_s"], sw["pass_times_s"]
             first = len(pb) - 1 - n_wp  # the last lap's legs
-            rb_l = _leg_reasons(tb, pb, lim[best]["i_limit"])
-            rw_l = _leg_reasons(tw_, pw, lim[worst]["i_limit"])
+            rb_l = _leg_reasons(tb, pb, lim[best]["esc_current_limit"])
+            rw_l = _leg_reasons(tw_, pw, lim[worst]["esc_current_limit"])
             deltas = [(k, (pw[k + 1] - pw[k]) - (pb[k + 1] - pb[k])) for k in range(first, first + n_wp)]
             for k, dlt in sorted(deltas, key=lambda x: -x[1])[:2]:
                 leg = f"{k % n_wp + 1}→{(k + 1) % n_wp + 1}"
                 leg_rows.append([p, t, leg, best, _f(pb[k + 1] - pb[k], ".3f"), worst, _f(pw[k + 1] - pw[k], ".3f"),
                                  _f(dlt, "+.3f"), _reason(rw_l[k], rb_l[k])])
     if leg_rows:
+        from ..planning.model import BETAFLIGHT_MAX_RATE
+
         md += ["", "### Where the slowest frame loses to the fastest (the two largest leg deltas per track)", "",
                f"Reasons from the slower frame's trace: *thrust-limited* — ≥ {100 * REASON_SHARE:.0f} % of the leg at "
                f"full throttle (≥ {FULL_THROTTLE}) or in the ESC current limit; *rate-limited* — body rate ≥ "
-               f"{100 * RATE_NEAR_LIMIT:.0f} % of 670 °/s; *saturated mixer* — ≥ {100 * REASON_SHARE:.0f} % of the leg.",
+               f"{100 * RATE_NEAR_LIMIT:.0f} % of {math.degrees(BETAFLIGHT_MAX_RATE):.0f} °/s; "
+               f"*saturated mixer* — ≥ {100 * REASON_SHARE:.0f} % of the leg.",
                "", _md_table(["pilot", "track", "leg", "fastest", "split s", "slowest", "split s", "delta s", "reason"],
                              leg_rows)]
         _write_csv(sweep / "tables" / "leg_deltas.csv", ["pilot", "track", "leg", "fastest", "split_s", "slowest",

@@ -11,7 +11,7 @@ own PID (as in the paper's Table 9 and the per-axis linear design about hover), 
 an Euler-angle rate; the kinematic map ``ω_B = W(roll, pitch) · [roll̇, pitcḣ, yaẇ]`` turns those
 into body-rate commands, so the loops stay decoupled at any tilt. The map is regular everywhere;
 the Euler angles themselves are singular at pitch = ±90°: near it the measured roll and yaw flip by 180° and the
-loop turns the wrong way. Tilt limits of 74–84° (the limit pilot's) and a step of the velocity command swing the
+loop turns the wrong way. Tilt limits of 74–84° (the envelope pilot's) and a step of the velocity command swing the
 pitch through it, so the velocity and pilot modes have a quaternion path too (``attitude_law`` 1, the functions at
 the end: :func:`limited_thrust_direction`, :func:`heading_tilt_attitude`, :func:`reduced_attitude_rates`), tilt
 first and regular at any tilt, as the trajectory tracker's (:func:`tilt_corrected_attitude`,
@@ -35,7 +35,7 @@ QUATERNION_MIN_VERTICAL_ACCEL = 0.3 * GRAVITY
 keeps 0.3 g of collective (the idle throttle of a pilot's airmode), so the mixer keeps its attitude authority and a
 small horizontal command no longer tilts the thrust to the tilt limit (``f_z`` ≈ 0 made any horizontal request a
 full tilt, and the drone fell with no authority: Split-S's stacked-gate descent, where the altitude hold asks for
-−15 m/s²). Measured on ``split_s`` (15 seed frames × 22 ±20 % tuning settings of the limit pilot): 299 of 330 runs
+−15 m/s²). Measured on ``split_s`` (15 seed frames × 22 ±20 % tuning settings of the envelope pilot): 299 of 330 runs
 complete at the ZYX path's 1e-3 g, 313 at 0.2 g, 316 at 0.3 g, 278 at 0.5 g."""
 
 
@@ -93,10 +93,12 @@ def rpy_to_quat(roll: float, pitch: float, yaw: float, out: np.ndarray) -> None:
     out[3] = sign * (cr * cp * sy - sr * sp * cy)
 
 
+@hot
 def tilt_acceleration_limit(max_tilt: float) -> float:
     """Largest horizontal acceleration in level flight at tilt ``max_tilt`` (rad): ``g·tan(max_tilt)``, m/s².
 
-    What :func:`thrust_vector_to_attitude` lets an x–y command have when the vertical specific force is g.
+    What :func:`thrust_vector_to_attitude` lets an x–y command have when the vertical specific force is g. The one
+    definition (compiled, so the pilot's step calls it too; from Python it gives the same bits as plain Python).
     """
     return GRAVITY * math.tan(max_tilt)
 

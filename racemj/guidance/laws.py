@@ -209,7 +209,7 @@ def oblique_brake_factor(x0: float, y0: float, x1: float, y1: float, gate_yaw: f
     return max(c, 0.0) / c_ref
 
 
-# --- the limit pilot's envelope (racemj.guidance.limit) --------------------------------------------------------
+# --- the limit pilot's envelope (racemj.guidance.envelope) --------------------------------------------------------
 
 ENVELOPE_BISECTIONS = 52
 """Bisection steps of :func:`envelope_tilt` (π/2 / 2⁵²: at the last bit of the angle), –."""

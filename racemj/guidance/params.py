@@ -15,7 +15,8 @@ from typing import Any
 
 import numpy as np
 
-from ..conventions import DEG, GRAVITY
+from ..control.attitude import tilt_acceleration_limit
+from ..conventions import DEG
 from ..errors import config_error
 from ..yamlio import check_keys, load_yaml, number
 
@@ -51,7 +52,7 @@ class PilotParams:
             profile plans a deceleration ``brake_decel + brake_drag · v²`` (0: the paper's constant
             deceleration).
         racing_line: 1: fly a racing line (aim inside each gate opening towards the inside of the turn
-            after it, turn-entry speeds from the room the openings give, :mod:`racemj.guidance.limit`);
+            after it, turn-entry speeds from the room the openings give, :mod:`racemj.guidance.envelope`);
             0: straight at the gate centres (the paper).
         gate_clearance: with ``racing_line``, the clearance kept between the drone's edge and a pole
             (or bar) when aiming inside an opening, m.
@@ -80,7 +81,7 @@ class PilotParams:
         oblique_aim_offset: with ``racing_line``, how far the aim point of a gate entered beyond ``oblique_entry``
             moves from the centre away from the inside pole (towards the outside of the turn), m; 0: none.
         thrust_accel0, thrust_accel1, thrust_accel2: the full-throttle specific thrust of the four rotors at axial
-            inflow ``V_a``, ``a_T = t0 + t1 V_a + t2 V_a²`` (m/s², 1/s, 1/m; :mod:`racemj.guidance.limit`): with
+            inflow ``V_a``, ``a_T = t0 + t1 V_a + t2 V_a²`` (m/s², 1/s, 1/m; :mod:`racemj.guidance.envelope`): with
             ``t0`` > 0 the speed command rises at most at ``g tan θ(v)``, the tilt at which ``thrust_margin`` of that
             thrust holds the weight at the present speed ``v`` (:func:`racemj.guidance.laws.envelope_tilt`), and at
             most at ``accel``; ``t0`` = 0: at ``accel`` (the paper's pilot).
@@ -209,7 +210,7 @@ def validate_pilot(values: dict[str, float], source: Any) -> None:
 def check_pilot_against_tilt(params: PilotParams, max_tilt: float, source: Any = None) -> None:
     """A level-flying quadrotor tilted by θ can accelerate horizontally at most ``g·tan θ`` (before drag),
     so no acceleration limit of the pilot may exceed that at the controller's tilt limit ``max_tilt`` (rad)."""
-    a_max = GRAVITY * math.tan(max_tilt)
+    a_max = tilt_acceleration_limit(max_tilt)
     for name in ("accel", "brake_decel", "lateral_accel_limit"):
         value = getattr(params, name)
         if value > a_max:

@@ -1,7 +1,9 @@
-"""Which pilot flies: ``--pilot paper|limit|optimal|FILE.yaml`` resolved to what the simulator takes.
+"""Which pilot flies: ``--pilot paper|limit|optimal|envelope|FILE.yaml`` resolved to what the simulator takes.
 
 * ``paper`` (the default): the shipped pilot parameters (``default_pilot.yaml``), the paper's Tables 12–14.
-* ``limit``: :func:`racemj.guidance.limit.limit_pilot`, flown with :func:`racemj.guidance.limit.limit_gains`.
+* ``limit``: :func:`racemj.guidance.limit.limit_pilot` (its racing line at the airframe's limits, tracked).
+* ``envelope``: :func:`racemj.guidance.envelope.envelope_pilot`, flown with
+  :func:`racemj.guidance.envelope.envelope_gains` (the reactive pilot at the envelope, no line).
 * ``optimal``: :func:`racemj.guidance.tracking.optimal_pilot` (plans on first use, then the planning cache).
 * a value ending in ``.yaml`` or ``.yml``: a pilot-parameter file (:func:`racemj.guidance.params.load_pilot`).
 """
@@ -10,7 +12,7 @@ from __future__ import annotations
 
 from ..errors import RacemjError
 
-PILOT_NAMES = ("paper", "limit", "optimal")
+PILOT_NAMES = ("paper", "limit", "optimal", "envelope")
 """The named pilots, the default first."""
 
 
@@ -19,7 +21,7 @@ def is_pilot_file(text: str) -> bool:
 
 
 def check_pilot(text: str | None, flag: str = "--pilot") -> str:
-    """``text`` if it names a pilot (``paper``, ``limit``, ``optimal``) or a pilot YAML file, else a one-line error."""
+    """``text`` if it names a pilot (:data:`PILOT_NAMES`) or a pilot YAML file, else a one-line error."""
     if text is None or text == "":
         return "paper"
     text = str(text).strip()
@@ -32,7 +34,7 @@ def check_pilot(text: str | None, flag: str = "--pilot") -> str:
 def resolve_pilot(text: str | None, vehicle, gains, track):
     """``(pilot, gains)`` for :func:`racemj.sim.runner.fly` and :class:`racemj.sim.simulator.Simulator`:
     ``pilot`` is None (the paper's), :class:`~racemj.guidance.params.PilotParams` or a
-    :class:`~racemj.guidance.tracking.TrackingPilot`; ``gains`` are the run's (the limit pilot's raise the tilt limit)."""
+    :class:`~racemj.guidance.tracking.TrackingPilot`; ``gains`` are the run's (the envelope pilot's raise the tilt limit)."""
     name = check_pilot(text)
     if is_pilot_file(name):
         from .params import load_pilot
@@ -45,9 +47,13 @@ def resolve_pilot(text: str | None, vehicle, gains, track):
 
         gains = gains_for(vehicle)
     if name == "limit":
-        from .limit import limit_gains, limit_pilot
+        from .limit import limit_pilot
 
-        return limit_pilot(vehicle, gains), limit_gains(vehicle, gains)
+        return limit_pilot(vehicle, gains, track), gains
+    if name == "envelope":
+        from .envelope import envelope_gains, envelope_pilot
+
+        return envelope_pilot(vehicle, gains), envelope_gains(vehicle, gains)
     from .tracking import optimal_pilot
 
     return optimal_pilot(vehicle, gains, track), gains

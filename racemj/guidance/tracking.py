@@ -178,7 +178,7 @@ def optimal_pilot(vehicle, gains, track, *, margin: float = THRUST_MARGIN, setti
     settings = settings or pilot_planner_settings(vehicle, track)
     plan = plan_lap(model, track, laps=track.laps, settings=settings, cache_folder=cache_folder)
     ref = dense_reference(model, plan.trajectory)
-    info = {"optimal_lap_s": float(plan.summary["lap_time_s"]),
+    info = {"optimal_lap_s": float(plan.summary["lap_time_s"]), "reference_lap_s": float(plan.summary["lap_time_s"]),
             "optimal_lap_times_s": [float(x) for x in plan.summary["lap_times_s"]],
             "optimal_total_s": float(plan.summary["total_time_s"]),
             "plan_solve_time_s": float(plan.summary.get("solve_time_s", math.nan)),

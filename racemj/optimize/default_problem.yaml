@@ -8,7 +8,7 @@
 # objectives: any subset of lap_time (s, over the tracks: lap_time_mode mean or worst), energy_per_lap (Wh),
 #   mass (all-up, kg), peak_current (largest per-motor current on any track, A), effort (largest
 #   |commanded motor voltage - hover voltage| on any leg of any track, V: the paper's Table 13). All minimised.
-# pilot: auto (= limit: each candidate flown at its own limit, racemj.guidance.limit), limit or paper.
+# pilot: auto (= envelope: each candidate flown at its own envelope, racemj.guidance.envelope), envelope, limit or paper.
 name: default
 variables:
   shape: [SY, NSY, HS]

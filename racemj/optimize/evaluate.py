@@ -33,8 +33,9 @@ from ..conventions import GRAVITY
 
 
 def resolve_pilot(name: str) -> str:
-    """``auto`` → ``limit`` (the airframe's limit pilot); other names as they are."""
-    return "limit" if name == "auto" else name
+    """``auto`` → ``envelope`` (the airframe's envelope pilot: its laps follow the thrust and it costs no line search
+    per candidate); other names as they are."""
+    return "envelope" if name == "auto" else name
 
 
 def _prop_overlap(data: dict) -> float | None:

@@ -444,8 +444,8 @@ def report_text(result, summary, front_rows, knee, utopia, seed_table, best_seed
     if summary["pilot"] == "paper":
         lines += ["", "With the paper's pilot the commanded speeds (top speed, turn-entry speed from a fixed lateral-"
                   "acceleration limit) are the same for every frame, so lap times differ only by how well each frame "
-                  "follows them: lap time is a weak objective; the limit pilot (`pilot: limit`, the default) flies "
-                  "each frame at its own limits."]
+                  "follows them: lap time is a weak objective; the envelope pilot (`pilot: envelope`, what `auto` "
+                  "picks) and the limit pilot (`pilot: limit`) fly each frame at its own limits."]
     lines.append("")
     return "\n".join(lines)
 

@@ -239,7 +239,7 @@ def summarize(sim: Simulator, track: Track, status: ExitStatus) -> EpisodeResult
                  "tracking_max_m": float(m["track_err_max"]) if ticks > 0 else math.nan,
                  "reference_rate_min": float(m["ref_rate_min"])}
         if status == ExitStatus.COMPLETED and lap_times:
-            extra["lap_over_optimal"] = float(sum(lap_times) / len(lap_times)) / sim.tracker.info["optimal_lap_s"]
+            extra["lap_over_reference"] = float(sum(lap_times) / len(lap_times)) / sim.tracker.info["reference_lap_s"]
     return EpisodeResult(
         airframe=sim.vehicle.name, track=track.name, laps=track.laps, status=status, sim_time_s=float(sim_time),
         lap_time_s=float(sum(lap_times)) / max(len(lap_times), 1) if status == ExitStatus.COMPLETED else math.nan,

@@ -8,7 +8,7 @@ never re-typed), the mixer from that geometry, gains, and (optionally) a track f
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import mujoco
 import numpy as np
@@ -20,7 +20,7 @@ from ..control.pid import OUT_MAX, OUT_MIN, PID_STATE_SIZE
 from ..conventions import AIR_DENSITY, GRAVITY
 from ..errors import RacemjError
 from ..guidance.params import PilotParams, check_pilot_against_tilt, default_pilot
-from ..guidance.limit import pilot_targets
+from ..guidance.envelope import pilot_targets
 from ..guidance.pilot import OUT_SIZE, pilot_reset, stacked_waypoints
 from ..guidance.tracking import REF_COLS, TrackingPilot
 from ..physics.motor import motor_step_weights
@@ -174,7 +174,7 @@ class Simulator:
         p["motor_decay"], p["motor_mean_weight"] = motor_step_weights(self.dt, m.resistance, m.inductance)
         p["i_no_load"] = m.no_load_current
         p["idle_duty"] = prop.esc.idle_duty
-        p["i_limit"] = prop.esc.current_limit
+        p["esc_current_limit"] = prop.esc.current_limit
         p["cells"] = b.cells
         p["capacity"] = b.capacity
         p["r_int"] = b.internal_resistance
@@ -243,6 +243,16 @@ class Simulator:
     def set_check_exit(self, on: bool) -> None:
         """Evaluate the exit conditions (crash, completion, timeout, battery) after every step or not."""
         self.P[0]["check_exit"] = 1 if on else 0
+
+    def set_esc_idle(self, duty: float) -> None:
+        """The ESC's duty at zero command, –, from now on (default: the vehicle's ``esc.idle_duty``); set it
+        before :meth:`reset`, whose hover trim uses it.
+
+        A stick flight sets the rates profile's digital idle here (:class:`racemj.envs.sticks.StickCommander`):
+        Betaflight's motor-output floor replaces the ESC's own idle, it does not stack on it.
+        """
+        esc = replace(self.vehicle.propulsion.esc, idle_duty=duty)  # EscParams checks the range
+        self.P[0]["idle_duty"] = esc.idle_duty
 
     # -- state --------------------------------------------------------------------------------------------------
     def reset(self, position_W=(0.0, 0.0, 1.0), yaw: float = 0.0, *, hover: bool = True, soc: float = 1.0) -> None:

@@ -1,6 +1,6 @@
 # OPT_0190444d: a Pareto-front design from `racemj optimize` (candidate ecfdda31656c3849).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_0190444d.yaml TRACK --gains docs/optimize/gains/OPT_0190444d.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_0190444d.yaml TRACK --gains docs/optimize/gains/OPT_0190444d.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.63, lap_time_worst_s 13.48, energy_per_lap_wh 1.745, mass_kg 0.5304, peak_current_a 45, effort_v 12.6
 name: OPT_0190444d

@@ -1,6 +1,6 @@
 # OPT_0192b08a: a Pareto-front design from `racemj optimize` (candidate 54dda56f08d69615).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_0192b08a.yaml TRACK --gains docs/optimize/gains/OPT_0192b08a.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_0192b08a.yaml TRACK --gains docs/optimize/gains/OPT_0192b08a.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.9, lap_time_worst_s 14.95, energy_per_lap_wh 1.083, mass_kg 0.4322, peak_current_a 45, effort_v 5.938
 name: OPT_0192b08a

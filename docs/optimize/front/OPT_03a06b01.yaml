@@ -1,6 +1,6 @@
 # OPT_03a06b01: a Pareto-front design from `racemj optimize` (candidate 9a51a30a405ef86b).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_03a06b01.yaml TRACK --gains docs/optimize/gains/OPT_03a06b01.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_03a06b01.yaml TRACK --gains docs/optimize/gains/OPT_03a06b01.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.83, lap_time_worst_s 13.67, energy_per_lap_wh 1.476, mass_kg 0.4985, peak_current_a 43.84, effort_v 12.33
 name: OPT_03a06b01

@@ -1,6 +1,6 @@
 # OPT_08c83baf: a Pareto-front design from `racemj optimize` (candidate c6721361babd5655).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_08c83baf.yaml TRACK --gains docs/optimize/gains/OPT_08c83baf.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_08c83baf.yaml TRACK --gains docs/optimize/gains/OPT_08c83baf.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.88, lap_time_worst_s 14.92, energy_per_lap_wh 1.094, mass_kg 0.435, peak_current_a 45, effort_v 5.948
 name: OPT_08c83baf

@@ -1,6 +1,6 @@
 # OPT_0d444f04: a Pareto-front design from `racemj optimize` (candidate bb18ac510b6a7148).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_0d444f04.yaml TRACK --gains docs/optimize/gains/OPT_0d444f04.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_0d444f04.yaml TRACK --gains docs/optimize/gains/OPT_0d444f04.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.64, lap_time_worst_s 14.63, energy_per_lap_wh 1.178, mass_kg 0.4529, peak_current_a 45, effort_v 6.382
 name: OPT_0d444f04

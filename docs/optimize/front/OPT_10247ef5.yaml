@@ -1,6 +1,6 @@
 # OPT_10247ef5: a Pareto-front design from `racemj optimize` (candidate 1e1a72c81688c5db).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_10247ef5.yaml TRACK --gains docs/optimize/gains/OPT_10247ef5.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_10247ef5.yaml TRACK --gains docs/optimize/gains/OPT_10247ef5.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.38, lap_time_worst_s 13.19, energy_per_lap_wh 1.783, mass_kg 0.5286, peak_current_a 45, effort_v 11.82
 name: OPT_10247ef5

@@ -1,6 +1,6 @@
 # OPT_111cfe11: a Pareto-front design from `racemj optimize` (candidate 78cf112aa7da4a2b).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_111cfe11.yaml TRACK --gains docs/optimize/gains/OPT_111cfe11.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_111cfe11.yaml TRACK --gains docs/optimize/gains/OPT_111cfe11.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.3, lap_time_worst_s 14.22, energy_per_lap_wh 1.229, mass_kg 0.4561, peak_current_a 45, effort_v 8.093
 name: OPT_111cfe11

@@ -1,6 +1,6 @@
 # OPT_14f13c9e: a Pareto-front design from `racemj optimize` (candidate 58d343b9f1dff59c).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_14f13c9e.yaml TRACK --gains docs/optimize/gains/OPT_14f13c9e.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_14f13c9e.yaml TRACK --gains docs/optimize/gains/OPT_14f13c9e.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.19, lap_time_worst_s 12.97, energy_per_lap_wh 2.015, mass_kg 0.5703, peak_current_a 45, effort_v 12.46
 name: OPT_14f13c9e

@@ -1,6 +1,6 @@
 # OPT_1ad0da14: a Pareto-front design from `racemj optimize` (candidate 433fb9e0d36defc7).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_1ad0da14.yaml TRACK --gains docs/optimize/gains/OPT_1ad0da14.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_1ad0da14.yaml TRACK --gains docs/optimize/gains/OPT_1ad0da14.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 15.69, lap_time_worst_s 19.75, energy_per_lap_wh 0.676, mass_kg 0.409, peak_current_a 21.41, effort_v 5.663
 name: OPT_1ad0da14

@@ -1,6 +1,6 @@
 # OPT_1cc36028: a Pareto-front design from `racemj optimize` (candidate f20f139b26e59208).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_1cc36028.yaml TRACK --gains docs/optimize/gains/OPT_1cc36028.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_1cc36028.yaml TRACK --gains docs/optimize/gains/OPT_1cc36028.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 15.89, lap_time_worst_s 19.94, energy_per_lap_wh 0.6441, mass_kg 0.4099, peak_current_a 20.8, effort_v 5.559
 name: OPT_1cc36028

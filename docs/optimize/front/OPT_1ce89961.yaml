@@ -1,6 +1,6 @@
 # OPT_1ce89961: a Pareto-front design from `racemj optimize` (candidate 5900b68e97fb437c).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_1ce89961.yaml TRACK --gains docs/optimize/gains/OPT_1ce89961.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_1ce89961.yaml TRACK --gains docs/optimize/gains/OPT_1ce89961.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 12.31, lap_time_worst_s 15.39, energy_per_lap_wh 1, mass_kg 0.4372, peak_current_a 39.28, effort_v 5.737
 name: OPT_1ce89961

@@ -1,6 +1,6 @@
 # OPT_1f453038: a Pareto-front design from `racemj optimize` (candidate 5a0b468685050e62).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_1f453038.yaml TRACK --gains docs/optimize/gains/OPT_1f453038.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_1f453038.yaml TRACK --gains docs/optimize/gains/OPT_1f453038.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.28, lap_time_worst_s 14.23, energy_per_lap_wh 1.263, mass_kg 0.4584, peak_current_a 45, effort_v 8.67
 name: OPT_1f453038

@@ -1,6 +1,6 @@
 # OPT_28c36b0a: a Pareto-front design from `racemj optimize` (candidate 5e14d2c971f85d31).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_28c36b0a.yaml TRACK --gains docs/optimize/gains/OPT_28c36b0a.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_28c36b0a.yaml TRACK --gains docs/optimize/gains/OPT_28c36b0a.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 17.74, lap_time_worst_s 22.39, energy_per_lap_wh 0.6597, mass_kg 0.3938, peak_current_a 26.78, effort_v 6.008
 name: OPT_28c36b0a

@@ -1,6 +1,6 @@
 # OPT_2932861c: a Pareto-front design from `racemj optimize` (candidate 738e9c8ac38f75a2).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_2932861c.yaml TRACK --gains docs/optimize/gains/OPT_2932861c.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_2932861c.yaml TRACK --gains docs/optimize/gains/OPT_2932861c.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.91, lap_time_worst_s 13.76, energy_per_lap_wh 1.356, mass_kg 0.4624, peak_current_a 45, effort_v 12.22
 name: OPT_2932861c

@@ -1,6 +1,6 @@
 # OPT_3202d7bf: a Pareto-front design from `racemj optimize` (candidate 1599ba3993daf469).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_3202d7bf.yaml TRACK --gains docs/optimize/gains/OPT_3202d7bf.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_3202d7bf.yaml TRACK --gains docs/optimize/gains/OPT_3202d7bf.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.48, lap_time_worst_s 13.24, energy_per_lap_wh 1.741, mass_kg 0.5343, peak_current_a 45, effort_v 12.22
 name: OPT_3202d7bf

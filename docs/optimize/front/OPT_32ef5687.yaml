@@ -1,6 +1,6 @@
 # OPT_32ef5687: a Pareto-front design from `racemj optimize` (candidate 656cf69a62e9ea16).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_32ef5687.yaml TRACK --gains docs/optimize/gains/OPT_32ef5687.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_32ef5687.yaml TRACK --gains docs/optimize/gains/OPT_32ef5687.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.88, lap_time_worst_s 13.7, energy_per_lap_wh 1.363, mass_kg 0.4634, peak_current_a 45, effort_v 11.66
 name: OPT_32ef5687

@@ -1,6 +1,6 @@
 # OPT_33c11f64: a Pareto-front design from `racemj optimize` (candidate a2ab25eadabb95e3).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_33c11f64.yaml TRACK --gains docs/optimize/gains/OPT_33c11f64.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_33c11f64.yaml TRACK --gains docs/optimize/gains/OPT_33c11f64.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.41, lap_time_worst_s 13.25, energy_per_lap_wh 1.783, mass_kg 0.5285, peak_current_a 45, effort_v 11.79
 name: OPT_33c11f64

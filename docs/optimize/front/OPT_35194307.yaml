@@ -1,6 +1,6 @@
 # OPT_35194307: a Pareto-front design from `racemj optimize` (candidate f19ab77a51423cf5).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_35194307.yaml TRACK --gains docs/optimize/gains/OPT_35194307.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_35194307.yaml TRACK --gains docs/optimize/gains/OPT_35194307.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 12.12, lap_time_worst_s 15.23, energy_per_lap_wh 1.028, mass_kg 0.4166, peak_current_a 45, effort_v 6.078
 name: OPT_35194307

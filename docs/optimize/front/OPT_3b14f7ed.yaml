@@ -1,6 +1,6 @@
 # OPT_3b14f7ed: a Pareto-front design from `racemj optimize` (candidate 10224c75d3b8b64d).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_3b14f7ed.yaml TRACK --gains docs/optimize/gains/OPT_3b14f7ed.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_3b14f7ed.yaml TRACK --gains docs/optimize/gains/OPT_3b14f7ed.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.35, lap_time_worst_s 14.27, energy_per_lap_wh 1.222, mass_kg 0.4507, peak_current_a 31.21, effort_v 11.82
 name: OPT_3b14f7ed

@@ -1,6 +1,6 @@
 # OPT_3d3ac7c8: a Pareto-front design from `racemj optimize` (candidate 1a464589db7df464).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_3d3ac7c8.yaml TRACK --gains docs/optimize/gains/OPT_3d3ac7c8.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_3d3ac7c8.yaml TRACK --gains docs/optimize/gains/OPT_3d3ac7c8.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.68, lap_time_worst_s 13.63, energy_per_lap_wh 1.529, mass_kg 0.4943, peak_current_a 45, effort_v 12.16
 name: OPT_3d3ac7c8

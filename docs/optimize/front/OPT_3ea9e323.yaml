@@ -1,6 +1,6 @@
 # OPT_3ea9e323: a Pareto-front design from `racemj optimize` (candidate cb83f00d2eaa0fd6).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_3ea9e323.yaml TRACK --gains docs/optimize/gains/OPT_3ea9e323.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_3ea9e323.yaml TRACK --gains docs/optimize/gains/OPT_3ea9e323.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.65, lap_time_worst_s 13.46, energy_per_lap_wh 1.542, mass_kg 0.5028, peak_current_a 45, effort_v 12.27
 name: OPT_3ea9e323

@@ -1,6 +1,6 @@
 # OPT_3fd65a35: a Pareto-front design from `racemj optimize` (candidate 6710988aceedd51a).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_3fd65a35.yaml TRACK --gains docs/optimize/gains/OPT_3fd65a35.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_3fd65a35.yaml TRACK --gains docs/optimize/gains/OPT_3fd65a35.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 12.42, lap_time_worst_s 15.58, energy_per_lap_wh 0.9908, mass_kg 0.4184, peak_current_a 45, effort_v 5.961
 name: OPT_3fd65a35

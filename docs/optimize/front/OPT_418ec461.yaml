@@ -1,6 +1,6 @@
 # OPT_418ec461: a Pareto-front design from `racemj optimize` (candidate 44f50d06b0bc98bf).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_418ec461.yaml TRACK --gains docs/optimize/gains/OPT_418ec461.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_418ec461.yaml TRACK --gains docs/optimize/gains/OPT_418ec461.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 12.65, lap_time_worst_s 15.9, energy_per_lap_wh 0.939, mass_kg 0.4029, peak_current_a 42.45, effort_v 5.524
 name: OPT_418ec461

@@ -1,6 +1,6 @@
 # OPT_44ae22d4: a Pareto-front design from `racemj optimize` (candidate 1ee83bb0f2d22ddf).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_44ae22d4.yaml TRACK --gains docs/optimize/gains/OPT_44ae22d4.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_44ae22d4.yaml TRACK --gains docs/optimize/gains/OPT_44ae22d4.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.36, lap_time_worst_s 14.29, energy_per_lap_wh 1.209, mass_kg 0.4484, peak_current_a 27.06, effort_v 11.58
 name: OPT_44ae22d4

@@ -1,6 +1,6 @@
 # OPT_4c474fc9: a Pareto-front design from `racemj optimize` (candidate bca555682697810b).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_4c474fc9.yaml TRACK --gains docs/optimize/gains/OPT_4c474fc9.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_4c474fc9.yaml TRACK --gains docs/optimize/gains/OPT_4c474fc9.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 15.85, lap_time_worst_s 19.95, energy_per_lap_wh 0.6753, mass_kg 0.412, peak_current_a 20.77, effort_v 5.611
 name: OPT_4c474fc9

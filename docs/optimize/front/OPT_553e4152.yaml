@@ -1,6 +1,6 @@
 # OPT_553e4152: a Pareto-front design from `racemj optimize` (candidate 2b395226731df755).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_553e4152.yaml TRACK --gains docs/optimize/gains/OPT_553e4152.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_553e4152.yaml TRACK --gains docs/optimize/gains/OPT_553e4152.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.52, lap_time_worst_s 13.4, energy_per_lap_wh 1.768, mass_kg 0.5288, peak_current_a 45, effort_v 12.07
 name: OPT_553e4152

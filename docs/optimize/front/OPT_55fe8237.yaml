@@ -1,6 +1,6 @@
 # OPT_55fe8237: a Pareto-front design from `racemj optimize` (candidate 4b62288399dbb774).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_55fe8237.yaml TRACK --gains docs/optimize/gains/OPT_55fe8237.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_55fe8237.yaml TRACK --gains docs/optimize/gains/OPT_55fe8237.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.87, lap_time_worst_s 13.77, energy_per_lap_wh 1.48, mass_kg 0.4942, peak_current_a 45, effort_v 12.73
 name: OPT_55fe8237

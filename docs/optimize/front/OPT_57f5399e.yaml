@@ -1,6 +1,6 @@
 # OPT_57f5399e: a Pareto-front design from `racemj optimize` (candidate 04c46259fd2defed).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_57f5399e.yaml TRACK --gains docs/optimize/gains/OPT_57f5399e.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_57f5399e.yaml TRACK --gains docs/optimize/gains/OPT_57f5399e.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.23, lap_time_worst_s 13.07, energy_per_lap_wh 1.994, mass_kg 0.5687, peak_current_a 45, effort_v 12.21
 name: OPT_57f5399e

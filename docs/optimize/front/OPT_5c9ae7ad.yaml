@@ -1,6 +1,6 @@
 # OPT_5c9ae7ad: a Pareto-front design from `racemj optimize` (candidate d05b36e79f57d068).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_5c9ae7ad.yaml TRACK --gains docs/optimize/gains/OPT_5c9ae7ad.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_5c9ae7ad.yaml TRACK --gains docs/optimize/gains/OPT_5c9ae7ad.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.95, lap_time_worst_s 13.74, energy_per_lap_wh 1.346, mass_kg 0.4688, peak_current_a 43.14, effort_v 12.01
 name: OPT_5c9ae7ad

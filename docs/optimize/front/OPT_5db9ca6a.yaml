@@ -1,6 +1,6 @@
 # OPT_5db9ca6a: a Pareto-front design from `racemj optimize` (candidate 5c8d8a46fc90d276).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_5db9ca6a.yaml TRACK --gains docs/optimize/gains/OPT_5db9ca6a.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_5db9ca6a.yaml TRACK --gains docs/optimize/gains/OPT_5db9ca6a.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 13.82, lap_time_worst_s 17.32, energy_per_lap_wh 0.7665, mass_kg 0.4099, peak_current_a 31.7, effort_v 5.069
 name: OPT_5db9ca6a

@@ -1,6 +1,6 @@
 # OPT_5dbf33dd: a Pareto-front design from `racemj optimize` (candidate 5ef5d8c9d8a0b656).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_5dbf33dd.yaml TRACK --gains docs/optimize/gains/OPT_5dbf33dd.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_5dbf33dd.yaml TRACK --gains docs/optimize/gains/OPT_5dbf33dd.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.57, lap_time_worst_s 13.3, energy_per_lap_wh 1.719, mass_kg 0.5386, peak_current_a 45, effort_v 12.13
 name: OPT_5dbf33dd

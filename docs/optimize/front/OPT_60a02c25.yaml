@@ -1,6 +1,6 @@
 # OPT_60a02c25: a Pareto-front design from `racemj optimize` (candidate 59ceab2169f97714).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_60a02c25.yaml TRACK --gains docs/optimize/gains/OPT_60a02c25.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_60a02c25.yaml TRACK --gains docs/optimize/gains/OPT_60a02c25.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.12, lap_time_worst_s 13.97, energy_per_lap_wh 1.294, mass_kg 0.4684, peak_current_a 29.49, effort_v 12.37
 name: OPT_60a02c25

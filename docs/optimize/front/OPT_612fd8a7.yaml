@@ -1,6 +1,6 @@
 # OPT_612fd8a7: a Pareto-front design from `racemj optimize` (candidate 72247b857ab3b508).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_612fd8a7.yaml TRACK --gains docs/optimize/gains/OPT_612fd8a7.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_612fd8a7.yaml TRACK --gains docs/optimize/gains/OPT_612fd8a7.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 15.17, lap_time_worst_s 19.16, energy_per_lap_wh 0.7504, mass_kg 0.3866, peak_current_a 36.85, effort_v 6.193
 name: OPT_612fd8a7

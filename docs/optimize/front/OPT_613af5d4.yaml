@@ -1,6 +1,6 @@
 # OPT_613af5d4: a Pareto-front design from `racemj optimize` (candidate 0f90db0917e5a265).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_613af5d4.yaml TRACK --gains docs/optimize/gains/OPT_613af5d4.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_613af5d4.yaml TRACK --gains docs/optimize/gains/OPT_613af5d4.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 12.76, lap_time_worst_s 16.01, energy_per_lap_wh 0.9035, mass_kg 0.4, peak_current_a 42.17, effort_v 5.794
 name: OPT_613af5d4

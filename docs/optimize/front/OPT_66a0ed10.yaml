@@ -1,6 +1,6 @@
 # OPT_66a0ed10: a Pareto-front design from `racemj optimize` (candidate cab6a2e47d250efd).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_66a0ed10.yaml TRACK --gains docs/optimize/gains/OPT_66a0ed10.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_66a0ed10.yaml TRACK --gains docs/optimize/gains/OPT_66a0ed10.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 13.01, lap_time_worst_s 16.4, energy_per_lap_wh 0.9085, mass_kg 0.3957, peak_current_a 44.48, effort_v 5.795
 name: OPT_66a0ed10

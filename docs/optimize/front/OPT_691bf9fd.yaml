@@ -1,6 +1,6 @@
 # OPT_691bf9fd: a Pareto-front design from `racemj optimize` (candidate ca11f9795e6ad915).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_691bf9fd.yaml TRACK --gains docs/optimize/gains/OPT_691bf9fd.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_691bf9fd.yaml TRACK --gains docs/optimize/gains/OPT_691bf9fd.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 12.78, lap_time_worst_s 16.02, energy_per_lap_wh 0.8907, mass_kg 0.3996, peak_current_a 36.52, effort_v 5.743
 name: OPT_691bf9fd

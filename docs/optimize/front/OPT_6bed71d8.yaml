@@ -1,6 +1,6 @@
 # OPT_6bed71d8: a Pareto-front design from `racemj optimize` (candidate ffd578c0dee74b95).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_6bed71d8.yaml TRACK --gains docs/optimize/gains/OPT_6bed71d8.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_6bed71d8.yaml TRACK --gains docs/optimize/gains/OPT_6bed71d8.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.3, lap_time_worst_s 14.23, energy_per_lap_wh 1.248, mass_kg 0.4559, peak_current_a 42.71, effort_v 8.202
 name: OPT_6bed71d8

@@ -1,6 +1,6 @@
 # OPT_6ee2fa39: a Pareto-front design from `racemj optimize` (candidate faa91c4e2bd46abe).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_6ee2fa39.yaml TRACK --gains docs/optimize/gains/OPT_6ee2fa39.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_6ee2fa39.yaml TRACK --gains docs/optimize/gains/OPT_6ee2fa39.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.51, lap_time_worst_s 13.27, energy_per_lap_wh 1.743, mass_kg 0.5322, peak_current_a 45, effort_v 11.97
 name: OPT_6ee2fa39

@@ -1,6 +1,6 @@
 # OPT_712ba51a: a Pareto-front design from `racemj optimize` (candidate 6a324f1449272257).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_712ba51a.yaml TRACK --gains docs/optimize/gains/OPT_712ba51a.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_712ba51a.yaml TRACK --gains docs/optimize/gains/OPT_712ba51a.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.22, lap_time_worst_s 13.03, energy_per_lap_wh 2.003, mass_kg 0.5705, peak_current_a 45, effort_v 12.48
 name: OPT_712ba51a

@@ -1,6 +1,6 @@
 # OPT_7cdef047: a Pareto-front design from `racemj optimize` (candidate 96cc298c5d588435).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_7cdef047.yaml TRACK --gains docs/optimize/gains/OPT_7cdef047.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_7cdef047.yaml TRACK --gains docs/optimize/gains/OPT_7cdef047.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 13.3, lap_time_worst_s 16.8, energy_per_lap_wh 0.844, mass_kg 0.388, peak_current_a 36.61, effort_v 5.288
 name: OPT_7cdef047

@@ -1,6 +1,6 @@
 # OPT_82109da2: a Pareto-front design from `racemj optimize` (candidate 0fa8b9835c301a0c).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_82109da2.yaml TRACK --gains docs/optimize/gains/OPT_82109da2.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_82109da2.yaml TRACK --gains docs/optimize/gains/OPT_82109da2.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 17.3, lap_time_worst_s 21.84, energy_per_lap_wh 0.6967, mass_kg 0.3918, peak_current_a 27.84, effort_v 5.941
 name: OPT_82109da2

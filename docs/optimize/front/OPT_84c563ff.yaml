@@ -1,6 +1,6 @@
 # OPT_84c563ff: a Pareto-front design from `racemj optimize` (candidate a800e10b0817fdcc).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_84c563ff.yaml TRACK --gains docs/optimize/gains/OPT_84c563ff.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_84c563ff.yaml TRACK --gains docs/optimize/gains/OPT_84c563ff.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.26, lap_time_worst_s 13.12, energy_per_lap_wh 1.991, mass_kg 0.5693, peak_current_a 45, effort_v 11.98
 name: OPT_84c563ff

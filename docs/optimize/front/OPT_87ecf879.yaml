@@ -1,6 +1,6 @@
 # OPT_87ecf879: a Pareto-front design from `racemj optimize` (candidate eeb525b0ef40ff62).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_87ecf879.yaml TRACK --gains docs/optimize/gains/OPT_87ecf879.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_87ecf879.yaml TRACK --gains docs/optimize/gains/OPT_87ecf879.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.23, lap_time_worst_s 13.04, energy_per_lap_wh 1.988, mass_kg 0.5693, peak_current_a 45, effort_v 11.92
 name: OPT_87ecf879

@@ -1,6 +1,6 @@
 # OPT_881b676d: a Pareto-front design from `racemj optimize` (candidate cc25cba6ffa53d70).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_881b676d.yaml TRACK --gains docs/optimize/gains/OPT_881b676d.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_881b676d.yaml TRACK --gains docs/optimize/gains/OPT_881b676d.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.48, lap_time_worst_s 13.24, energy_per_lap_wh 1.76, mass_kg 0.5378, peak_current_a 45, effort_v 12.2
 name: OPT_881b676d

@@ -1,6 +1,6 @@
 # OPT_882a6d1b: a Pareto-front design from `racemj optimize` (candidate 8ac04f49181cfefd).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_882a6d1b.yaml TRACK --gains docs/optimize/gains/OPT_882a6d1b.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_882a6d1b.yaml TRACK --gains docs/optimize/gains/OPT_882a6d1b.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.32, lap_time_worst_s 14.26, energy_per_lap_wh 1.24, mass_kg 0.4559, peak_current_a 45, effort_v 8.19
 name: OPT_882a6d1b

@@ -1,6 +1,6 @@
 # OPT_88648e96: a Pareto-front design from `racemj optimize` (candidate ae26d1ff27fc0341).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_88648e96.yaml TRACK --gains docs/optimize/gains/OPT_88648e96.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_88648e96.yaml TRACK --gains docs/optimize/gains/OPT_88648e96.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.28, lap_time_worst_s 13.12, energy_per_lap_wh 1.994, mass_kg 0.5647, peak_current_a 45, effort_v 12.01
 name: OPT_88648e96

@@ -1,6 +1,6 @@
 # OPT_8a104020: a Pareto-front design from `racemj optimize` (candidate 9b34f4e99823145c).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_8a104020.yaml TRACK --gains docs/optimize/gains/OPT_8a104020.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_8a104020.yaml TRACK --gains docs/optimize/gains/OPT_8a104020.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 15.75, lap_time_worst_s 19.85, energy_per_lap_wh 0.6787, mass_kg 0.4086, peak_current_a 21.01, effort_v 5.67
 name: OPT_8a104020

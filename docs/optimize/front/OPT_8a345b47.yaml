@@ -1,6 +1,6 @@
 # OPT_8a345b47: a Pareto-front design from `racemj optimize` (candidate 6eb1550f0e91cc7e).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_8a345b47.yaml TRACK --gains docs/optimize/gains/OPT_8a345b47.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_8a345b47.yaml TRACK --gains docs/optimize/gains/OPT_8a345b47.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.72, lap_time_worst_s 14.73, energy_per_lap_wh 1.177, mass_kg 0.4564, peak_current_a 45, effort_v 6.314
 name: OPT_8a345b47

@@ -1,6 +1,6 @@
 # OPT_8e34c15d: a Pareto-front design from `racemj optimize` (candidate 40fb9577e7a026d1).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_8e34c15d.yaml TRACK --gains docs/optimize/gains/OPT_8e34c15d.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_8e34c15d.yaml TRACK --gains docs/optimize/gains/OPT_8e34c15d.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 16.54, lap_time_worst_s 20.77, energy_per_lap_wh 0.64, mass_kg 0.4067, peak_current_a 19.98, effort_v 5.394
 name: OPT_8e34c15d

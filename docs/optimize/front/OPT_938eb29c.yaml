@@ -1,6 +1,6 @@
 # OPT_938eb29c: a Pareto-front design from `racemj optimize` (candidate 60c559d7bdf30b1c).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_938eb29c.yaml TRACK --gains docs/optimize/gains/OPT_938eb29c.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_938eb29c.yaml TRACK --gains docs/optimize/gains/OPT_938eb29c.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 14.69, lap_time_worst_s 18.59, energy_per_lap_wh 0.8111, mass_kg 0.3922, peak_current_a 39.41, effort_v 6.089
 name: OPT_938eb29c

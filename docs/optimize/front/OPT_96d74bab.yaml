@@ -1,6 +1,6 @@
 # OPT_96d74bab: a Pareto-front design from `racemj optimize` (candidate 9a67f83c9aef05e5).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_96d74bab.yaml TRACK --gains docs/optimize/gains/OPT_96d74bab.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_96d74bab.yaml TRACK --gains docs/optimize/gains/OPT_96d74bab.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.83, lap_time_worst_s 14.88, energy_per_lap_wh 1.099, mass_kg 0.4334, peak_current_a 45, effort_v 5.902
 name: OPT_96d74bab

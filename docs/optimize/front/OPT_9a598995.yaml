@@ -1,6 +1,6 @@
 # OPT_9a598995: a Pareto-front design from `racemj optimize` (candidate 2440a861b3135256).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_9a598995.yaml TRACK --gains docs/optimize/gains/OPT_9a598995.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_9a598995.yaml TRACK --gains docs/optimize/gains/OPT_9a598995.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.59, lap_time_worst_s 13.38, energy_per_lap_wh 1.704, mass_kg 0.5398, peak_current_a 45, effort_v 12.7
 name: OPT_9a598995

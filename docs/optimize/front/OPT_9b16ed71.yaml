@@ -1,6 +1,6 @@
 # OPT_9b16ed71: a Pareto-front design from `racemj optimize` (candidate cc24a032e334a4d0).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_9b16ed71.yaml TRACK --gains docs/optimize/gains/OPT_9b16ed71.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_9b16ed71.yaml TRACK --gains docs/optimize/gains/OPT_9b16ed71.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.79, lap_time_worst_s 13.61, energy_per_lap_wh 1.478, mass_kg 0.4985, peak_current_a 43.75, effort_v 12.28
 name: OPT_9b16ed71

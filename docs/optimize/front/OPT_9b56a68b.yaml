@@ -1,6 +1,6 @@
 # OPT_9b56a68b: a Pareto-front design from `racemj optimize` (candidate 338e1ec0fefe01e2).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_9b56a68b.yaml TRACK --gains docs/optimize/gains/OPT_9b56a68b.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_9b56a68b.yaml TRACK --gains docs/optimize/gains/OPT_9b56a68b.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 16.92, lap_time_worst_s 21.36, energy_per_lap_wh 0.7015, mass_kg 0.388, peak_current_a 32.37, effort_v 6.165
 name: OPT_9b56a68b

@@ -1,6 +1,6 @@
 # OPT_a0794da8: a Pareto-front design from `racemj optimize` (candidate 99a54347fac7ca10).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_a0794da8.yaml TRACK --gains docs/optimize/gains/OPT_a0794da8.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_a0794da8.yaml TRACK --gains docs/optimize/gains/OPT_a0794da8.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.72, lap_time_worst_s 13.53, energy_per_lap_wh 1.5, mass_kg 0.4966, peak_current_a 45, effort_v 12.33
 name: OPT_a0794da8

@@ -1,6 +1,6 @@
 # OPT_a0be0835: a Pareto-front design from `racemj optimize` (candidate 2ef9a44e0456653c).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_a0be0835.yaml TRACK --gains docs/optimize/gains/OPT_a0be0835.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_a0be0835.yaml TRACK --gains docs/optimize/gains/OPT_a0be0835.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.36, lap_time_worst_s 13.14, energy_per_lap_wh 1.796, mass_kg 0.5293, peak_current_a 45, effort_v 12.15
 name: OPT_a0be0835

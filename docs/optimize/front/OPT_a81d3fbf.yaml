@@ -1,6 +1,6 @@
 # OPT_a81d3fbf: a Pareto-front design from `racemj optimize` (candidate 5ffff030189995ab).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_a81d3fbf.yaml TRACK --gains docs/optimize/gains/OPT_a81d3fbf.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_a81d3fbf.yaml TRACK --gains docs/optimize/gains/OPT_a81d3fbf.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 15.91, lap_time_worst_s 20.08, energy_per_lap_wh 0.7479, mass_kg 0.403, peak_current_a 27.56, effort_v 6.27
 name: OPT_a81d3fbf

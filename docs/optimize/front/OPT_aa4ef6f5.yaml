@@ -1,6 +1,6 @@
 # OPT_aa4ef6f5: a Pareto-front design from `racemj optimize` (candidate a1c80317ed04e964).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_aa4ef6f5.yaml TRACK --gains docs/optimize/gains/OPT_aa4ef6f5.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_aa4ef6f5.yaml TRACK --gains docs/optimize/gains/OPT_aa4ef6f5.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 16.2, lap_time_worst_s 20.44, energy_per_lap_wh 0.715, mass_kg 0.4008, peak_current_a 29.79, effort_v 6.065
 name: OPT_aa4ef6f5

@@ -1,6 +1,6 @@
 # OPT_afd1a070: a Pareto-front design from `racemj optimize` (candidate 1ed2019c8f480ea5).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_afd1a070.yaml TRACK --gains docs/optimize/gains/OPT_afd1a070.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_afd1a070.yaml TRACK --gains docs/optimize/gains/OPT_afd1a070.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.67, lap_time_worst_s 13.5, energy_per_lap_wh 1.539, mass_kg 0.5034, peak_current_a 45, effort_v 12.24
 name: OPT_afd1a070

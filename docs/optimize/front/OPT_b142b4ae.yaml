@@ -1,6 +1,6 @@
 # OPT_b142b4ae: a Pareto-front design from `racemj optimize` (candidate 84e132e86f6f70b0).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_b142b4ae.yaml TRACK --gains docs/optimize/gains/OPT_b142b4ae.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_b142b4ae.yaml TRACK --gains docs/optimize/gains/OPT_b142b4ae.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.32, lap_time_worst_s 13.12, energy_per_lap_wh 1.945, mass_kg 0.5611, peak_current_a 45, effort_v 12.52
 name: OPT_b142b4ae

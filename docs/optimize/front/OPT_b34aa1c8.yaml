@@ -1,6 +1,6 @@
 # OPT_b34aa1c8: a Pareto-front design from `racemj optimize` (candidate c6259203b9efc836).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_b34aa1c8.yaml TRACK --gains docs/optimize/gains/OPT_b34aa1c8.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_b34aa1c8.yaml TRACK --gains docs/optimize/gains/OPT_b34aa1c8.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.48, lap_time_worst_s 13.33, energy_per_lap_wh 1.779, mass_kg 0.5307, peak_current_a 45, effort_v 11.6
 name: OPT_b34aa1c8

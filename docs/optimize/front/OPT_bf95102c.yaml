@@ -1,6 +1,6 @@
 # OPT_bf95102c: a Pareto-front design from `racemj optimize` (candidate fb4bdbf238d4c641).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_bf95102c.yaml TRACK --gains docs/optimize/gains/OPT_bf95102c.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_bf95102c.yaml TRACK --gains docs/optimize/gains/OPT_bf95102c.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 14.97, lap_time_worst_s 18.97, energy_per_lap_wh 0.7919, mass_kg 0.3911, peak_current_a 37.11, effort_v 6.129
 name: OPT_bf95102c

@@ -1,6 +1,6 @@
 # OPT_c58b7051: a Pareto-front design from `racemj optimize` (candidate f1124b4072574a2f).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_c58b7051.yaml TRACK --gains docs/optimize/gains/OPT_c58b7051.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_c58b7051.yaml TRACK --gains docs/optimize/gains/OPT_c58b7051.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.86, lap_time_worst_s 13.63, energy_per_lap_wh 1.472, mass_kg 0.4993, peak_current_a 42.86, effort_v 11.92
 name: OPT_c58b7051

@@ -1,6 +1,6 @@
 # OPT_c7e82164: a Pareto-front design from `racemj optimize` (candidate 8afa95fbeda0dda4).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_c7e82164.yaml TRACK --gains docs/optimize/gains/OPT_c7e82164.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_c7e82164.yaml TRACK --gains docs/optimize/gains/OPT_c7e82164.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 13.78, lap_time_worst_s 17.35, energy_per_lap_wh 0.8438, mass_kg 0.3949, peak_current_a 38.4, effort_v 5.333
 name: OPT_c7e82164

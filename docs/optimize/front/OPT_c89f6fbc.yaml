@@ -1,6 +1,6 @@
 # OPT_c89f6fbc: a Pareto-front design from `racemj optimize` (candidate 16a56faf489df615).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_c89f6fbc.yaml TRACK --gains docs/optimize/gains/OPT_c89f6fbc.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_c89f6fbc.yaml TRACK --gains docs/optimize/gains/OPT_c89f6fbc.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.19, lap_time_worst_s 12.96, energy_per_lap_wh 2.009, mass_kg 0.5708, peak_current_a 45, effort_v 12.53
 name: OPT_c89f6fbc

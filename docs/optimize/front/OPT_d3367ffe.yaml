@@ -1,6 +1,6 @@
 # OPT_d3367ffe: a Pareto-front design from `racemj optimize` (candidate 3e3ded2382460e06).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_d3367ffe.yaml TRACK --gains docs/optimize/gains/OPT_d3367ffe.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_d3367ffe.yaml TRACK --gains docs/optimize/gains/OPT_d3367ffe.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.98, lap_time_worst_s 15.05, energy_per_lap_wh 1.056, mass_kg 0.4291, peak_current_a 41.07, effort_v 6.14
 name: OPT_d3367ffe

@@ -1,6 +1,6 @@
 # OPT_d37c72ad: a Pareto-front design from `racemj optimize` (candidate 55f0182440b77786).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_d37c72ad.yaml TRACK --gains docs/optimize/gains/OPT_d37c72ad.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_d37c72ad.yaml TRACK --gains docs/optimize/gains/OPT_d37c72ad.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.66, lap_time_worst_s 14.65, energy_per_lap_wh 1.178, mass_kg 0.4524, peak_current_a 45, effort_v 6.394
 name: OPT_d37c72ad

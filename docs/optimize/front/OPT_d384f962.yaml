@@ -1,6 +1,6 @@
 # OPT_d384f962: a Pareto-front design from `racemj optimize` (candidate cd46f4ad0a8c6aa3).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_d384f962.yaml TRACK --gains docs/optimize/gains/OPT_d384f962.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_d384f962.yaml TRACK --gains docs/optimize/gains/OPT_d384f962.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 16.69, lap_time_worst_s 20.97, energy_per_lap_wh 0.6167, mass_kg 0.3966, peak_current_a 18.92, effort_v 5.207
 name: OPT_d384f962

@@ -1,6 +1,6 @@
 # OPT_d66d9b04: a Pareto-front design from `racemj optimize` (candidate 7642fa935f27b40d).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_d66d9b04.yaml TRACK --gains docs/optimize/gains/OPT_d66d9b04.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_d66d9b04.yaml TRACK --gains docs/optimize/gains/OPT_d66d9b04.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.31, lap_time_worst_s 13.1, energy_per_lap_wh 1.947, mass_kg 0.561, peak_current_a 45, effort_v 12.46
 name: OPT_d66d9b04

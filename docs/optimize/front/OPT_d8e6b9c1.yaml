@@ -1,6 +1,6 @@
 # OPT_d8e6b9c1: a Pareto-front design from `racemj optimize` (candidate 6e637e51767e14b8).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_d8e6b9c1.yaml TRACK --gains docs/optimize/gains/OPT_d8e6b9c1.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_d8e6b9c1.yaml TRACK --gains docs/optimize/gains/OPT_d8e6b9c1.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.74, lap_time_worst_s 13.58, energy_per_lap_wh 1.492, mass_kg 0.4948, peak_current_a 45, effort_v 12.29
 name: OPT_d8e6b9c1

@@ -1,6 +1,6 @@
 # OPT_da3cf99f: a Pareto-front design from `racemj optimize` (candidate 38192f1d91ecc063).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_da3cf99f.yaml TRACK --gains docs/optimize/gains/OPT_da3cf99f.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_da3cf99f.yaml TRACK --gains docs/optimize/gains/OPT_da3cf99f.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.94, lap_time_worst_s 13.85, energy_per_lap_wh 1.352, mass_kg 0.4619, peak_current_a 45, effort_v 12.03
 name: OPT_da3cf99f

@@ -1,6 +1,6 @@
 # OPT_df087e4f: a Pareto-front design from `racemj optimize` (candidate 1d7cdd83b7b32aa3).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_df087e4f.yaml TRACK --gains docs/optimize/gains/OPT_df087e4f.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_df087e4f.yaml TRACK --gains docs/optimize/gains/OPT_df087e4f.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.6, lap_time_worst_s 13.36, energy_per_lap_wh 1.704, mass_kg 0.54, peak_current_a 45, effort_v 12.58
 name: OPT_df087e4f

@@ -1,6 +1,6 @@
 # OPT_df478ac6: a Pareto-front design from `racemj optimize` (candidate 122a57af5f9fb906).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_df478ac6.yaml TRACK --gains docs/optimize/gains/OPT_df478ac6.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_df478ac6.yaml TRACK --gains docs/optimize/gains/OPT_df478ac6.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.56, lap_time_worst_s 14.53, energy_per_lap_wh 1.184, mass_kg 0.4565, peak_current_a 44.88, effort_v 6.081
 name: OPT_df478ac6

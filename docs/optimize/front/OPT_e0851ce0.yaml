@@ -1,6 +1,6 @@
 # OPT_e0851ce0: a Pareto-front design from `racemj optimize` (candidate 8d3ac9a16871975d).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_e0851ce0.yaml TRACK --gains docs/optimize/gains/OPT_e0851ce0.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_e0851ce0.yaml TRACK --gains docs/optimize/gains/OPT_e0851ce0.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 13.04, lap_time_worst_s 16.38, energy_per_lap_wh 0.8903, mass_kg 0.4017, peak_current_a 37.88, effort_v 5.652
 name: OPT_e0851ce0

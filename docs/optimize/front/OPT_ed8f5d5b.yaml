@@ -1,6 +1,6 @@
 # OPT_ed8f5d5b: a Pareto-front design from `racemj optimize` (candidate 180aab84e1127a5b).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_ed8f5d5b.yaml TRACK --gains docs/optimize/gains/OPT_ed8f5d5b.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_ed8f5d5b.yaml TRACK --gains docs/optimize/gains/OPT_ed8f5d5b.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 12.39, lap_time_worst_s 15.54, energy_per_lap_wh 0.9919, mass_kg 0.4184, peak_current_a 45, effort_v 5.953
 name: OPT_ed8f5d5b

@@ -1,6 +1,6 @@
 # OPT_ee6d80bc: a Pareto-front design from `racemj optimize` (candidate e89da82d72073803).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_ee6d80bc.yaml TRACK --gains docs/optimize/gains/OPT_ee6d80bc.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_ee6d80bc.yaml TRACK --gains docs/optimize/gains/OPT_ee6d80bc.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 16.43, lap_time_worst_s 20.74, energy_per_lap_wh 0.6887, mass_kg 0.392, peak_current_a 29.74, effort_v 6.014
 name: OPT_ee6d80bc

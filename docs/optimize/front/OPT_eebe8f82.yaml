@@ -1,6 +1,6 @@
 # OPT_eebe8f82: a Pareto-front design from `racemj optimize` (candidate 61b0493cbaff054d).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_eebe8f82.yaml TRACK --gains docs/optimize/gains/OPT_eebe8f82.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_eebe8f82.yaml TRACK --gains docs/optimize/gains/OPT_eebe8f82.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 16.15, lap_time_worst_s 20.42, energy_per_lap_wh 0.7386, mass_kg 0.3979, peak_current_a 27.37, effort_v 6.336
 name: OPT_eebe8f82

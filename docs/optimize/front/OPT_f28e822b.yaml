@@ -1,6 +1,6 @@
 # OPT_f28e822b: a Pareto-front design from `racemj optimize` (candidate 4cffd81050037302).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_f28e822b.yaml TRACK --gains docs/optimize/gains/OPT_f28e822b.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_f28e822b.yaml TRACK --gains docs/optimize/gains/OPT_f28e822b.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 13.96, lap_time_worst_s 17.6, energy_per_lap_wh 0.839, mass_kg 0.3955, peak_current_a 42.42, effort_v 5.371
 name: OPT_f28e822b

@@ -1,6 +1,6 @@
 # OPT_f2c5cdf9: a Pareto-front design from `racemj optimize` (candidate 3b8b99334eda1fd7).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_f2c5cdf9.yaml TRACK --gains docs/optimize/gains/OPT_f2c5cdf9.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_f2c5cdf9.yaml TRACK --gains docs/optimize/gains/OPT_f2c5cdf9.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 12.24, lap_time_worst_s 15.43, energy_per_lap_wh 1.032, mass_kg 0.415, peak_current_a 45, effort_v 6.121
 name: OPT_f2c5cdf9

@@ -1,6 +1,6 @@
 # OPT_f642df01: a Pareto-front design from `racemj optimize` (candidate 8c6bf6de34f4d04d).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_f642df01.yaml TRACK --gains docs/optimize/gains/OPT_f642df01.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_f642df01.yaml TRACK --gains docs/optimize/gains/OPT_f642df01.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 12.69, lap_time_worst_s 15.96, energy_per_lap_wh 0.9337, mass_kg 0.4037, peak_current_a 45, effort_v 5.476
 name: OPT_f642df01

@@ -1,6 +1,6 @@
 # OPT_fa376a43: a Pareto-front design from `racemj optimize` (candidate 04500d67ec3c5b44).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_fa376a43.yaml TRACK --gains docs/optimize/gains/OPT_fa376a43.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_fa376a43.yaml TRACK --gains docs/optimize/gains/OPT_fa376a43.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.98, lap_time_worst_s 13.81, energy_per_lap_wh 1.342, mass_kg 0.4677, peak_current_a 42.98, effort_v 12.12
 name: OPT_fa376a43

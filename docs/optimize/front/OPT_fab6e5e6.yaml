@@ -1,6 +1,6 @@
 # OPT_fab6e5e6: a Pareto-front design from `racemj optimize` (candidate d312e296506a4bd0).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_fab6e5e6.yaml TRACK --gains docs/optimize/gains/OPT_fab6e5e6.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_fab6e5e6.yaml TRACK --gains docs/optimize/gains/OPT_fab6e5e6.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.7, lap_time_worst_s 13.56, energy_per_lap_wh 1.514, mass_kg 0.4934, peak_current_a 45, effort_v 12.7
 name: OPT_fab6e5e6

@@ -1,6 +1,6 @@
 # OPT_fc573ee4: a Pareto-front design from `racemj optimize` (candidate 10f064649236afbb).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_fc573ee4.yaml TRACK --gains docs/optimize/gains/OPT_fc573ee4.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_fc573ee4.yaml TRACK --gains docs/optimize/gains/OPT_fc573ee4.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 11.17, lap_time_worst_s 14.04, energy_per_lap_wh 1.283, mass_kg 0.4666, peak_current_a 29.15, effort_v 12.17
 name: OPT_fc573ee4

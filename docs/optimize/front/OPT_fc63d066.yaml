@@ -1,6 +1,6 @@
 # OPT_fc63d066: a Pareto-front design from `racemj optimize` (candidate 5d5e0511f50664b8).
 # Airframe keys + propulsion (the vehicle format); propeller k_t/k_q follow from the size rule.
-# Flown with its own gains: racemj fly docs/optimize/front/OPT_fc63d066.yaml TRACK --gains docs/optimize/gains/OPT_fc63d066.yaml --pilot limit
+# Flown with its own gains: racemj fly docs/optimize/front/OPT_fc63d066.yaml TRACK --gains docs/optimize/gains/OPT_fc63d066.yaml --pilot envelope
 # (without --gains, racemj designs full gains for it on first use, which fly a little differently).
 # Objectives when optimised: lap_time_mean_s 10.28, lap_time_worst_s 13.12, energy_per_lap_wh 1.982, mass_kg 0.5688, peak_current_a 45, effort_v 12.04
 name: OPT_fc63d066

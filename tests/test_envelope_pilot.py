@@ -1,4 +1,4 @@
-"""The limit pilot at the frame's envelope: its tilt, acceleration and braking follow the thrust (no fixed cap), the
+"""The envelope pilot (the reactive pilot at the frame's envelope, racemj.guidance.envelope): its tilt, acceleration and braking follow the thrust (no fixed cap), the
 envelope at speed is the root of the thrust balance, lap times follow the point-mass prediction √(A_ref/A), and a
 ±20 % change of a tuning constant still flies the tracks."""
 
@@ -69,11 +69,11 @@ def predicted_ratio(name: str) -> float:
 
 
 def limit_lap(vehicle, track_name: str, gains=None):
-    from racemj.guidance.limit import limit_gains, limit_pilot
+    from racemj.guidance.envelope import envelope_gains, envelope_pilot
 
     gains = gains if gains is not None else gains_for(vehicle)
-    return fly(vehicle, load_track(track_name), gains=limit_gains(vehicle, gains),
-               pilot=limit_pilot(vehicle, gains)).result
+    return fly(vehicle, load_track(track_name), gains=envelope_gains(vehicle, gains),
+               pilot=envelope_pilot(vehicle, gains)).result
 
 
 # ------------------------------------------------------------------------------------------------ the envelope
@@ -82,7 +82,7 @@ def test_envelope_tilt_is_the_root_of_the_thrust_balance():
     from reference_laws import limit_envelope_reference
 
     from racemj.guidance.laws import envelope_tilt
-    from racemj.guidance.limit import THRUST_MARGIN, derive_limits
+    from racemj.guidance.envelope import THRUST_MARGIN, derive_limits
 
     for name in ("SY250", "NSY230"):
         v = load_vehicle(name)
@@ -101,17 +101,17 @@ def test_envelope_tilt_is_the_root_of_the_thrust_balance():
 def test_tilt_and_accelerations_follow_the_thrust_with_no_fixed_cap():
     """More thrust per kg → more tilt, acceleration and braking, in the closed form acos(g/(η a_T)); a T/W-6 frame is
     not held at the old 70° (27 m/s²)."""
-    from racemj.guidance.limit import BRAKE_SHARE, THRUST_MARGIN, derive_limits, limit_gains, limit_pilot
+    from racemj.guidance.envelope import BRAKE_SHARE, THRUST_MARGIN, derive_limits, envelope_gains, envelope_pilot
 
     g = gains_for(load_vehicle("SY250"))
     derived = {name: derive_limits(variant(name), g) for name in ("SY250",) + VARIANTS}
     for name, d in derived.items():
         a_t = 4.0 * d.thrust_max / d.mass
         assert d.tilt_limit == pytest.approx(math.acos(GRAVITY / (THRUST_MARGIN * a_t)), rel=1e-9)
-        p = limit_pilot(variant(name), g)
+        p = envelope_pilot(variant(name), g)
         assert p.accel == pytest.approx(GRAVITY * math.tan(d.tilt_limit), rel=1e-12)
         assert p.brake_decel == pytest.approx(BRAKE_SHARE * p.accel, rel=1e-12)
-        assert limit_gains(variant(name), g).max_tilt == pytest.approx(d.tilt_limit, rel=1e-12)
+        assert envelope_gains(variant(name), g).max_tilt == pytest.approx(d.tilt_limit, rel=1e-12)
     order = sorted(derived, key=lambda n: point_mass_accel(variant(n)))
     assert order == sorted(derived, key=lambda n: derived[n].accel)  # the same ranking as the steady model's
     assert derived["SY250"].accel > GRAVITY * math.tan(math.radians(70.0)) * 1.2
@@ -122,7 +122,7 @@ SENSITIVITY_TOLERANCE = 0.05
 """Largest gap between a flown lap ratio and the point-mass prediction √(A_ref/A), –."""
 
 
-def test_limit_pilot_lap_ratios_follow_the_point_mass_prediction():
+def test_envelope_pilot_lap_ratios_follow_the_point_mass_prediction():
     """SY250 and its variants on square: each lap ratio within 5 points of √(A_ref/A) from the steady model."""
     g = gains_for(load_vehicle("SY250"))  # the variants fly SY250's gains (their own designs are not the question)
     ref = limit_lap(variant("SY250"), "square", g)
@@ -156,7 +156,7 @@ SHARES = ("THRUST_MARGIN", "BRAKE_SHARE", "TURN_SHARE")
 
 
 def _fly_with(constant: str, factor: float, frames, tracks, monkeypatch) -> list[str]:
-    import racemj.guidance.limit as limit
+    import racemj.guidance.envelope as limit
 
     value = getattr(limit, constant) * factor
     monkeypatch.setattr(limit, constant, min(value, 1.0) if constant in SHARES else value)
@@ -172,7 +172,7 @@ def _fly_with(constant: str, factor: float, frames, tracks, monkeypatch) -> list
 
 @pytest.mark.parametrize("factor", [0.8, 1.2])
 @pytest.mark.parametrize("constant", ["THRUST_MARGIN", "BRAKE_SHARE", "TURN_SHARE"])
-def test_limit_pilot_survives_20_percent_on_its_envelope_shares(constant, factor, monkeypatch):
+def test_envelope_pilot_survives_20_percent_on_its_envelope_shares(constant, factor, monkeypatch):
     """The representative subset: the three shares of the envelope ±20 %, the heaviest symmetric and the most
     stretched frame on the shortest and the tightest flat track."""
     assert _fly_with(constant, factor, ("SY250", "NSY250"), ("square", "e"), monkeypatch) == []
@@ -204,19 +204,19 @@ starts completing (shorten the list then)."""
 @pytest.mark.parametrize("constant", ["THRUST_MARGIN", "BRAKE_SHARE", "TURN_SHARE", "VELOCITY_BANDWIDTH_RATIO",
                                       "TURN_EXCURSION", "GATE_CLEARANCE", "OBLIQUE_ENTRY", "OBLIQUE_AIM_OFFSET",
                                       "VERTICAL_BRAKE", "CLIMB_DECEL_G", "HOLD_GAIN"])
-def test_limit_pilot_survives_20_percent_on_every_tuning_constant(constant, factor, monkeypatch):
+def test_envelope_pilot_survives_20_percent_on_every_tuning_constant(constant, factor, monkeypatch):
     """Every seed frame on every shipped track with one tuning constant moved by ±20 %: all complete but the
     :data:`KNOWN_FAILURES`, and those fail exactly (a run that starts completing shortens the list)."""
     from racemj.airframe.spec import seed_airframe_names
-    from racemj.guidance.limit import TUNING
+    from racemj.guidance.envelope import TUNING
 
     assert constant in TUNING
     failed = _fly_with(constant, factor, seed_airframe_names(), track_names() + ["split_s"], monkeypatch)
     assert {f.split(":")[0] for f in failed} == KNOWN_FAILURES.get((constant, factor), set()), failed
 
 
-def test_tuning_list_names_every_constant_the_limit_pilot_reads():
-    import racemj.guidance.limit as limit
+def test_tuning_list_names_every_constant_the_envelope_pilot_reads():
+    import racemj.guidance.envelope as limit
 
     for name in limit.TUNING:
         assert isinstance(getattr(limit, name), float) and getattr(limit, name) > 0.0
