@@ -251,6 +251,7 @@ def test_mujoco_gl_bogus(workdir):
     assert _tree(workdir) == before
 
 
+@pytest.mark.slow  # 10 s on the 2-core machine (the fast suite's budget)
 def test_json_stdout_is_only_json(tmp_path, capsys, monkeypatch):
     """``--json`` keeps stdout clean: notices and bars go to stderr."""
     import json

@@ -226,6 +226,7 @@ def test_ray_and_the_local_pool_give_the_same_records(tmp_path, ray_session):
     assert local.front and [r["key"] for r in ray.front] == [r["key"] for r in local.front]
 
 
+@pytest.mark.slow  # 11 s on the 2-core machine; tests/test_faults_process.py SIGKILLs optimize in the fast suite
 def test_candidate_whose_worker_always_dies_is_stored_failed(tmp_path, monkeypatch):
     """Every worker given one candidate is killed: it is started exactly twice, then stored as a failed
     (infeasible) record with the reason; the others are evaluated, and a re-run reads it back."""

@@ -181,6 +181,7 @@ def square_lap(sy250):
     return r, time.perf_counter() - t0
 
 
+@pytest.mark.slow  # a plan of 20-35 s on the 2-core machine (the fast suite's budget); the slow suite checks 6 tracks
 def test_sy250_square_lap_is_flyable_between_nodes(sy250, square_lap):
     """The issue's plan went 4.09 m underground, came 0.17 m from a pole's surface (less than the drone's own
     0.19 m radius) and turned at 11.90 rad/s between nodes against 11.69: now every limit holds on this test's own
@@ -194,6 +195,7 @@ def test_sy250_square_lap_is_flyable_between_nodes(sy250, square_lap):
     assert r.summary["ok"] and r.summary["check"]["ok"]
 
 
+@pytest.mark.slow  # shares the plan above
 def test_planner_check_agrees_with_this_one(sy250, square_lap):
     """The planner's own check (numpy RK4, 1 ms) and this one (scipy DOP853) read the same worst values: a second
     implementation, not a copy, so agreement within a few mm and a few 0.01 rad/s means both integrate the model."""

@@ -179,6 +179,7 @@ def test_report(reference):
     assert (out / "tables" / "table14_i.csv").read_text().count("\n") == 1 + 2 * 12 * 4  # frames × legs × motors
 
 
+@pytest.mark.slow  # 7 s on the 2-core machine (the fast suite's budget)
 def test_report_folds_seeds_into_mean_spread_and_n(tmp_path):
     import csv
 
