@@ -15,17 +15,19 @@ vector ``k`` the drone at speed ``v`` needs the specific thrust
 
 (``c_D = ½ ρ CdA(θ) / m`` the body drag at the tilt ``θ`` of ``f``, ``a_T`` the four rotors' full-throttle
 specific thrust falling with the axial inflow ``V_a``, ``η`` the line's thrust margin). The lateral part sets the
-corner speed (``|v² k + g e_z⊥| ≤ η a_T(0)``, bisection); a forward pass accelerates at the largest ``a_t`` the
-thrust leaves, a backward pass brakes at the largest deceleration, and the speed is the least of the three. Times
-follow from ``dt = 2 ds / (v_i + v_{i+1})``.
+corner speed (``|v² k + g e_z⊥| ≤ η a_T(0)``, closed form); a forward pass accelerates at the largest ``a_t`` the
+thrust leaves, a backward pass brakes at the largest deceleration, and the speed is the least of the three; then
+the acceleration is ramped over ``2 ease`` s (:func:`eased_speed`). Times follow from
+``dt = 2 ds / (v_i + v_{i+1})``.
 
-**Line.** The crossing offsets, directions and tangent lengths minimise that lap time (SciPy's Powell search,
-bounded, a penalty for the floor and for pole and bar clearance), from the gate centres and normals; a few
-seconds per airframe and track, no plan and no cache.
+**Line.** The crossing offsets, directions and tangent lengths and the middle knots minimise that lap time plus
+the thrust axis' excess turning time (:func:`swing_time`) and penalties for the floor and for pole and bar
+clearance (SciPy's L-BFGS-B with finite differences, bounded, from the gate centres and normals); 3–16 s per
+airframe and track on the 2-core development machine, no plan and no cache.
 
 :func:`line_reference` turns the line into the tracker's reference matrix (:data:`racemj.guidance.tracking.
-REF_COLS`): position, velocity, the specific thrust with its drag, the attitude (thrust axis, nose along the
-horizontal velocity), body rates and torques by differentiation, smoothed over :data:`SMOOTHING_S` (zero-phase:
+REF_COLS`): position, velocity, the specific thrust with its drag, the attitude (thrust axis, nose turned towards
+the velocity, :func:`attitude_along`), body rates and torques by differentiation, smoothed over :data:`SMOOTHING_S` (zero-phase:
 the pilot anticipates the next switch of the thrust direction as a real one does).
 """
 
@@ -131,7 +133,7 @@ class Line:
         v: speed, m/s, (n,).
         time: time of each sample from the start, s, (n,).
         gate_index: sample index of each route target's crossing, (legs,).
-        crossings: one :class:`GateCrossing` per waypoint.
+        crossings: the path's knots (:class:`Knot`), the start pose first.
     """
 
     p: np.ndarray
@@ -565,21 +567,6 @@ def _quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     bw, bx, by, bz = b.T
     return np.stack([aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
                      aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw], axis=1)
-
-
-def attitude_from(z_B: np.ndarray, yaw: np.ndarray) -> np.ndarray:
-    """Attitudes ``[w, x, y, z]`` (n, 4) with body z along ``z_B`` (n, 3) and the nose at heading ``yaw`` (n,):
-    the heading turn first, then the shortest tilt onto the thrust axis (regular at any tilt short of inverted)."""
-    c, s = np.cos(yaw), np.sin(yaw)
-    zh = np.stack([c * z_B[:, 0] + s * z_B[:, 1], -s * z_B[:, 0] + c * z_B[:, 1], z_B[:, 2]], axis=1)
-    q_tilt = np.stack([1.0 + zh[:, 2], -zh[:, 1], zh[:, 0], np.zeros(len(zh))], axis=1)  # e_z → zh, halfway
-    q_tilt /= np.maximum(np.linalg.norm(q_tilt, axis=1), 1e-12)[:, None]
-    q_yaw = np.stack([np.cos(0.5 * yaw), np.zeros(len(yaw)), np.zeros(len(yaw)), np.sin(0.5 * yaw)], axis=1)
-    q = _quat_mul(q_yaw, q_tilt)
-    for i in range(1, len(q)):  # q and −q are one attitude: keep neighbours in one hemisphere
-        if np.dot(q[i], q[i - 1]) < 0.0:
-            q[i] = -q[i]
-    return q
 
 
 def quat_from_matrix(R: np.ndarray) -> np.ndarray:
