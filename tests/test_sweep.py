@@ -214,6 +214,7 @@ def test_ray_backend_gives_the_same_table(reference, runs, tmp_path, ray_session
     assert ray_session.is_initialized()  # the caller's Ray is used, not shut down
 
 
+@pytest.mark.slow  # 7 s (local) on the 2-core machine; tests/test_faults_suite.py SIGKILLs a sweep in the fast suite
 @pytest.mark.parametrize("kind", ["local", "ray"])
 def test_worker_killed_mid_sweep_is_flown_again(kind, reference, runs, tmp_path, monkeypatch, request):
     """The worker flying the third run is killed (SIGKILL) the first time: that run is flown again and the
